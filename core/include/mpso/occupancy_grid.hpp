@@ -1,0 +1,146 @@
+// Bit-packed occupancy grid with a compile-time capacity and a run-time extent.
+//
+// The capacity (NX, NY, NZ) fixes the storage: one bit per cell, so 25x25x25
+// takes 1,954 bytes. The extent (at most the capacity) is the world actually in
+// use; every cell outside it reads as occupied, which makes "leaves the grid"
+// and "hits an obstacle" the same test for the planner.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "mpso/cell.hpp"
+#include "mpso/status.hpp"
+
+namespace mpso {
+
+template <int NX, int NY, int NZ>
+class OccupancyGrid {
+  static_assert(NX > 0 && NY > 0 && NZ > 0, "grid capacity must be positive");
+  // The segment test works in 1/256 cell units and forms triple products of
+  // coordinate spans in int64: 8192 cells * 256 = 2^21 per axis keeps them exact.
+  static_assert(NX <= 8192 && NY <= 8192 && NZ <= 8192, "grid capacity too large for exact segment arithmetic");
+
+ public:
+  static constexpr int kCapacityX = NX;
+  static constexpr int kCapacityY = NY;
+  static constexpr int kCapacityZ = NZ;
+  static constexpr std::size_t kCellCount = static_cast<std::size_t>(NX) * NY * NZ;
+  static constexpr std::size_t kByteCount = (kCellCount + 7U) / 8U;
+
+  // Starts empty with the full capacity as its extent.
+  constexpr OccupancyGrid() = default;
+
+  // Sets the extent and clears every cell. Returns kInvalidExtent (and changes
+  // nothing) when an extent is below 1 or above the capacity.
+  Status reset(int ex, int ey, int ez) {
+    if (ex < 1 || ey < 1 || ez < 1 || ex > NX || ey > NY || ez > NZ) return Status::kInvalidExtent;
+    extent_ = Cell{ex, ey, ez};
+    clear();
+    return Status::kOk;
+  }
+
+  void clear() {
+    for (std::size_t i = 0; i < kByteCount; ++i) bits_[i] = 0U;
+  }
+
+  constexpr const Cell& extent() const { return extent_; }
+
+  constexpr bool contains(int x, int y, int z) const {
+    return x >= 0 && y >= 0 && z >= 0 && x < extent_.x && y < extent_.y && z < extent_.z;
+  }
+  constexpr bool contains(const Cell& c) const { return contains(c.x, c.y, c.z); }
+
+  // True for occupied cells and for every cell outside the extent.
+  constexpr bool blocked(int x, int y, int z) const {
+    if (!contains(x, y, z)) return true;
+    const std::size_t i = index(x, y, z);
+    return ((bits_[i >> 3U] >> (i & 7U)) & 1U) != 0U;
+  }
+  constexpr bool blocked(const Cell& c) const { return blocked(c.x, c.y, c.z); }
+
+  // Marks one cell; cells outside the extent are ignored (they are blocked anyway).
+  void set(int x, int y, int z, bool occupied = true) {
+    if (!contains(x, y, z)) return;
+    const std::size_t i = index(x, y, z);
+    const auto mask = static_cast<std::uint8_t>(1U << (i & 7U));
+    if (occupied) {
+      bits_[i >> 3U] = static_cast<std::uint8_t>(bits_[i >> 3U] | mask);
+    } else {
+      bits_[i >> 3U] = static_cast<std::uint8_t>(bits_[i >> 3U] & static_cast<std::uint8_t>(~mask));
+    }
+  }
+  void set(const Cell& c, bool occupied = true) { set(c.x, c.y, c.z, occupied); }
+
+  // Marks an inclusive box, clipped to the extent; an inverted box marks nothing.
+  void fill_box(const CellBox& box, bool occupied = true) {
+    const int x0 = clamp_lo(box.min.x), x1 = clamp_hi(box.max.x, extent_.x);
+    const int y0 = clamp_lo(box.min.y), y1 = clamp_hi(box.max.y, extent_.y);
+    const int z0 = clamp_lo(box.min.z), z1 = clamp_hi(box.max.z, extent_.z);
+    for (int z = z0; z <= z1; ++z)
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) set(x, y, z, occupied);
+  }
+
+  // Grows every obstacle by `clearance` cells in each axis direction (a cube,
+  // Chebyshev dilation), so a path planned on the result keeps that clearance.
+  // Done in place, one axis at a time, with a line buffer on the stack.
+  Status inflate(int clearance) {
+    constexpr int kMaxLine = NX > NY ? (NX > NZ ? NX : NZ) : (NY > NZ ? NY : NZ);
+    if (clearance < 0 || clearance > kMaxLine) return Status::kInvalidParameter;
+    if (clearance == 0) return Status::kOk;
+    bool line[static_cast<std::size_t>(kMaxLine)];
+    for (int axis = 0; axis < 3; ++axis) {
+      const int len = axis == 0 ? extent_.x : axis == 1 ? extent_.y : extent_.z;
+      const int na = axis == 0 ? extent_.y : extent_.x;
+      const int nb = axis == 2 ? extent_.y : extent_.z;
+      for (int b = 0; b < nb; ++b) {
+        for (int a = 0; a < na; ++a) {
+          for (int i = 0; i < len; ++i) line[i] = occupied_on_line(axis, i, a, b);
+          // Sliding window count of occupied cells in [i - clearance, i + clearance].
+          int window = 0;
+          for (int i = 0; i < clearance && i < len; ++i) window += line[i] ? 1 : 0;
+          for (int i = 0; i < len; ++i) {
+            const int enter = i + clearance;
+            const int leave = i - clearance - 1;
+            if (enter < len && line[enter]) ++window;
+            if (leave >= 0 && line[leave]) --window;
+            if (window > 0) set_on_line(axis, i, a, b);
+          }
+        }
+      }
+    }
+    return Status::kOk;
+  }
+
+  // Number of occupied cells inside the extent.
+  std::size_t occupied_count() const {
+    std::size_t n = 0;
+    for (int z = 0; z < extent_.z; ++z)
+      for (int y = 0; y < extent_.y; ++y)
+        for (int x = 0; x < extent_.x; ++x) n += blocked(x, y, z) ? 1U : 0U;
+    return n;
+  }
+
+ private:
+  static constexpr std::size_t index(int x, int y, int z) {
+    return (static_cast<std::size_t>(z) * NY + static_cast<std::size_t>(y)) * NX + static_cast<std::size_t>(x);
+  }
+  static constexpr int clamp_lo(int v) { return v < 0 ? 0 : v; }
+  static constexpr int clamp_hi(int v, int extent) { return v >= extent ? extent - 1 : v; }
+
+  // Line `axis` through (a, b) in the other two axes, in (x, y, z) order.
+  bool occupied_on_line(int axis, int i, int a, int b) const {
+    return axis == 0 ? blocked(i, a, b) : axis == 1 ? blocked(a, i, b) : blocked(a, b, i);
+  }
+  void set_on_line(int axis, int i, int a, int b) {
+    if (axis == 0) set(i, a, b);
+    else if (axis == 1) set(a, i, b);
+    else set(a, b, i);
+  }
+
+  Cell extent_{NX, NY, NZ};
+  std::uint8_t bits_[kByteCount]{};
+};
+
+}  // namespace mpso

@@ -1,0 +1,77 @@
+// Search parameters and the named presets.
+#pragma once
+
+#include <cstdint>
+
+namespace mpso {
+
+struct Params {
+  std::uint16_t particles;          // swarm size, 1..MaxParticles
+  std::uint16_t waypoints;          // intermediate waypoints P1..Pn-1 per particle, 1..MaxWaypoints
+  float inertia;                    // w: after a move that did not improve pbest (always, if not adaptive)
+  float inertia_improved;           // w after a move that improved pbest (adaptive inertia only)
+  float c1;                         // cognitive factor (pull to pbest)
+  float c2;                         // social factor (pull to gbest)
+  float max_speed;                  // velocity clamp per coordinate, cells per iteration
+  std::uint16_t max_iterations;     // hard stop, 1..65535
+  std::uint16_t stall_iterations;   // error-factor window: iterations without progress before stopping
+  float error_factor;               // progress = gbest length drops by more than this fraction
+  std::uint8_t repair_radius;       // cells searched around a waypoint inside an obstacle (0 = no repair)
+  bool adaptive_inertia;            // paper: improved particles keep momentum, failed ones lose it
+  bool stop_on_error_factor;        // paper: stop when gbest stops improving
+  bool straight_line_particle;      // seed particle 0 on the straight line S-D
+  bool refine_gbest;                // string-pull gbest once per iteration (local search)
+  std::uint32_t max_evaluations;    // hard cap on fitness evaluations, 0 = none beyond the iteration cap
+};
+
+// Limits enforced by Planner::start; they keep every loop's bound small and visible.
+constexpr float kMaxCoefficient = 8.0F;    // inertia, c1, c2 in [0, 8]
+constexpr float kMaxSpeedLimit = 8192.0F;  // cells per iteration
+constexpr std::uint8_t kMaxRepairRadius = 16;
+
+// The paper as printed: 10 particles, w = 0.02, c1 = c2 = 2, adaptive inertia,
+// repair, error factor. The paper does not give the waypoint count, the
+// improved-particle inertia, the velocity clamp or the stopping window: the
+// values here are this project's choices (see the README).
+constexpr Params paper_preset() {
+  return Params{
+      10,      // particles
+      8,       // waypoints
+      0.02F,   // inertia (paper)
+      0.9F,    // inertia_improved
+      2.0F,    // c1 (paper)
+      2.0F,    // c2 (paper)
+      4.0F,    // max_speed
+      200,     // max_iterations
+      20,      // stall_iterations
+      0.001F,  // error_factor
+      4,       // repair_radius
+      true,    // adaptive_inertia
+      true,    // stop_on_error_factor
+      false,   // straight_line_particle
+      false,   // refine_gbest
+      0,       // max_evaluations
+  };
+}
+
+// The project's default: the paper's algorithm plus a straight-line seed
+// particle and string-pulling of gbest, which give shorter paths sooner.
+constexpr Params tuned_preset() {
+  Params p = paper_preset();
+  p.straight_line_particle = true;
+  p.refine_gbest = true;
+  return p;
+}
+
+// Plain PSO, the paper's baseline: constant inertia, no repair, no adaptive
+// weight, no error factor (runs all iterations).
+constexpr Params plain_pso_preset() {
+  Params p = paper_preset();
+  p.inertia = 0.7F;
+  p.adaptive_inertia = false;
+  p.repair_radius = 0;
+  p.stop_on_error_factor = false;
+  return p;
+}
+
+}  // namespace mpso

@@ -1,0 +1,399 @@
+// The Modified Particle Swarm Optimisation planner (MPSO).
+//
+// A particle is a fixed-length sequence of intermediate waypoints between the
+// fixed start S and destination D; its path is S, P1 .. Pn-1, D joined by
+// straight segments. Everything is sized by the template parameters; the
+// planner holds a pointer to the caller's grid and nothing else outside itself.
+//
+// Use: start(grid, s, d, params, seed), then step(budget) until it returns
+// something other than kRunning (or plan() to do both at once). The best path
+// so far is readable at any time through best_waypoint()/best_cost().
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "mpso/cell.hpp"
+#include "mpso/lattice.hpp"
+#include "mpso/params.hpp"
+#include "mpso/path_cost.hpp"
+#include "mpso/segment.hpp"
+#include "mpso/status.hpp"
+#include "mpso/vec3.hpp"
+#include "mpso/xorshift.hpp"
+
+namespace mpso {
+
+// Why a finished search stopped.
+enum class StopReason : std::uint8_t { kNone, kConverged, kIterationLimit, kEvaluationLimit };
+
+struct Progress {
+  Status status;              // kRunning while the search goes on
+  std::uint16_t iteration;    // completed swarm iterations
+  std::uint32_t evaluations;  // fitness evaluations so far (refinement trials included)
+  PathCost best;              // gbest cost
+  StopReason stop_reason;
+};
+
+template <class Grid, int MaxParticles, int MaxWaypoints>
+class Planner {
+  static_assert(MaxParticles >= 1 && MaxParticles <= 1024, "MaxParticles out of range");
+  static_assert(MaxWaypoints >= 1 && MaxWaypoints <= 256, "MaxWaypoints out of range");
+
+ public:
+  using Waypoints = Eigen::Matrix<float, 3, MaxWaypoints>;
+  static constexpr int kMaxParticles = MaxParticles;
+  static constexpr int kMaxWaypoints = MaxWaypoints;
+  static constexpr int kMaxPathPoints = MaxWaypoints + 2;
+
+  // Validates everything and sets up the swarm; no evaluation happens yet.
+  // On failure the planner is left not started and the status says why.
+  Status start(const Grid& grid, const Cell& start_cell, const Cell& goal_cell, const Params& params,
+               std::uint32_t seed) {
+    phase_ = Phase::kIdle;
+    const Status s = validate(grid, start_cell, goal_cell, params);
+    if (s != Status::kOk) return s;
+    grid_ = &grid;
+    params_ = params;
+    rng_ = Xorshift32(seed);
+    start_ = cell_centre(start_cell);
+    goal_ = cell_centre(goal_cell);
+    const Cell e = grid.extent();
+    upper_ = Vec3(static_cast<float>(e.x - 1), static_cast<float>(e.y - 1), static_cast<float>(e.z - 1));
+    iteration_ = 0;
+    evaluations_ = 0;
+    cursor_ = 0;
+    stop_reason_ = StopReason::kNone;
+    stall_since_ = 0;
+    stall_reference_ = -1.0F;
+    gbest_cost_ = PathCost{UINT32_MAX, 0.0F};
+    phase_ = Phase::kInit;
+    return Status::kOk;
+  }
+
+  // Does at most `budget` evaluations of work (budget >= 1), then returns
+  // kRunning, or the final status: kOk with a collision-free best path, or
+  // kNoPathFound. Before a successful start(): kNotStarted.
+  Status step(std::uint32_t budget) {
+    if (phase_ == Phase::kIdle) return Status::kNotStarted;
+    for (std::uint32_t used = 0; used < budget && phase_ != Phase::kDone; ++used) {
+      switch (phase_) {
+        case Phase::kInit:
+          init_particle(cursor_);
+          if (++cursor_ == params_.particles) finish_iteration_work(/*count=*/false);
+          break;
+        case Phase::kSwarm:
+          move_particle(cursor_);
+          if (++cursor_ == params_.particles) {
+            cursor_ = 0;
+            if (params_.refine_gbest) phase_ = Phase::kRefine;
+            else finish_iteration_work(true);
+          }
+          break;
+        case Phase::kRefine:
+          refine_waypoint(cursor_);
+          if (++cursor_ == params_.waypoints) finish_iteration_work(true);
+          break;
+        case Phase::kIdle:
+        case Phase::kDone:
+          break;
+      }
+      if (phase_ != Phase::kDone && params_.max_evaluations != 0U && evaluations_ >= params_.max_evaluations) {
+        finish(StopReason::kEvaluationLimit);
+      }
+    }
+    return status();
+  }
+
+  // start() and step() to the end in one call.
+  Status plan(const Grid& grid, const Cell& start_cell, const Cell& goal_cell, const Params& params,
+              std::uint32_t seed) {
+    const Status s = start(grid, start_cell, goal_cell, params, seed);
+    if (s != Status::kOk) return s;
+    // Each step call is bounded; the search itself ends by its iteration cap.
+    Status r = Status::kRunning;
+    while (r == Status::kRunning) r = step(UINT32_MAX);
+    return r;
+  }
+
+  Status status() const {
+    if (phase_ == Phase::kIdle) return Status::kNotStarted;
+    if (phase_ != Phase::kDone) return Status::kRunning;
+    return gbest_cost_.feasible() ? Status::kOk : Status::kNoPathFound;
+  }
+
+  Progress progress() const { return Progress{status(), iteration_, evaluations_, gbest_cost_, stop_reason_}; }
+
+  // Best path so far: S, the waypoints, D. Before any evaluation it is the
+  // straight line's end points only (count 2). Check best_cost().feasible()
+  // (or status() == kOk) before flying it.
+  int best_point_count() const { return has_gbest() ? params_.waypoints + 2 : 2; }
+  Vec3 best_point(int i) const {
+    if (i <= 0) return start_;
+    if (i >= best_point_count() - 1) return goal_;
+    return gbest_.col(i - 1);
+  }
+  PathCost best_cost() const { return gbest_cost_; }
+  const Params& params() const { return params_; }
+
+ private:
+  enum class Phase : std::uint8_t { kIdle, kInit, kSwarm, kRefine, kDone };
+
+  bool has_gbest() const { return gbest_cost_.blocked_cells != UINT32_MAX; }
+
+  static bool finite_in(float v, float lo, float hi) { return v >= lo && v <= hi; }  // false for NaN
+
+  static Status validate(const Grid& grid, const Cell& s, const Cell& d, const Params& p) {
+    const Cell e = grid.extent();
+    if (e.x < 1 || e.y < 1 || e.z < 1) return Status::kInvalidExtent;
+    if (!grid.contains(s)) return Status::kStartOutsideGrid;
+    if (!grid.contains(d)) return Status::kGoalOutsideGrid;
+    if (s == d) return Status::kStartEqualsGoal;
+    if (grid.blocked(s)) return Status::kStartBlocked;
+    if (grid.blocked(d)) return Status::kGoalBlocked;
+    const bool ok = p.particles >= 1 && p.particles <= MaxParticles && p.waypoints >= 1 &&
+                    p.waypoints <= MaxWaypoints && finite_in(p.inertia, 0.0F, kMaxCoefficient) &&
+                    finite_in(p.inertia_improved, 0.0F, kMaxCoefficient) &&
+                    finite_in(p.c1, 0.0F, kMaxCoefficient) && finite_in(p.c2, 0.0F, kMaxCoefficient) &&
+                    p.max_speed > 0.0F && p.max_speed <= kMaxSpeedLimit && p.max_iterations >= 1 &&
+                    finite_in(p.error_factor, 0.0F, 1.0F) && p.repair_radius <= kMaxRepairRadius &&
+                    (!p.stop_on_error_factor || p.stall_iterations >= 1);
+    return ok ? Status::kOk : Status::kInvalidParameter;
+  }
+
+  // --- one unit of work each ---------------------------------------------
+
+  void init_particle(int k) {
+    Waypoints& x = x_[k];
+    const int n = params_.waypoints;
+    if (params_.straight_line_particle && k == 0) {
+      for (int i = 0; i < n; ++i) {
+        const float f = static_cast<float>(i + 1) / static_cast<float>(n + 1);
+        x.col(i) = start_ + f * (goal_ - start_);
+      }
+    } else {
+      for (int i = 0; i < n; ++i)
+        for (int a = 0; a < 3; ++a) x(a, i) = rng_.uniform(0.0F, upper_(a));
+      sort_along_route(x);
+    }
+    for (int i = 0; i < n; ++i)
+      for (int a = 0; a < 3; ++a) v_[k](a, i) = rng_.uniform(-params_.max_speed, params_.max_speed);
+    settle(x);
+    cost_[k] = evaluate(x);
+    pbest_[k] = x;
+    pbest_cost_[k] = cost_[k];
+    improved_[k] = true;
+    offer_gbest(pbest_[k], pbest_cost_[k]);
+  }
+
+  void move_particle(int k) {
+    Waypoints& x = x_[k];
+    Waypoints& v = v_[k];
+    const int n = params_.waypoints;
+    const float w = (params_.adaptive_inertia && improved_[k]) ? params_.inertia_improved : params_.inertia;
+    const float vmax = params_.max_speed;
+    for (int i = 0; i < n; ++i) {
+      for (int a = 0; a < 3; ++a) {
+        const float r1 = rng_.uniform();
+        const float r2 = rng_.uniform();
+        const float xi = x(a, i);
+        float vi = w * v(a, i);
+        vi = vi + params_.c1 * r1 * (pbest_[k](a, i) - xi);
+        vi = vi + params_.c2 * r2 * (gbest_(a, i) - xi);
+        vi = vi > vmax ? vmax : (vi < -vmax ? -vmax : vi);
+        v(a, i) = vi;
+        x(a, i) = xi + vi;
+      }
+    }
+    settle(x);
+    cost_[k] = evaluate(x);
+    improved_[k] = cost_[k] < pbest_cost_[k];
+    if (improved_[k]) {
+      pbest_[k] = x;
+      pbest_cost_[k] = cost_[k];
+      offer_gbest(pbest_[k], pbest_cost_[k]);
+    }
+  }
+
+  // Local search on gbest: pull waypoint i towards the midpoint of its
+  // neighbours (the shortest place for it), halving the pull until the move
+  // is no worse for collisions and shorter.
+  void refine_waypoint(int i) {
+    const Vec3 prev = i == 0 ? start_ : Vec3(gbest_.col(i - 1));
+    const Vec3 next = i == params_.waypoints - 1 ? goal_ : Vec3(gbest_.col(i + 1));
+    const Vec3 here = gbest_.col(i);
+    ++evaluations_;  // the trials below cost about one evaluation; an accepted move adds one more
+    const PathCost before = local_cost(prev, here, next);
+    Vec3 target = 0.5F * (prev + next);
+    constexpr int kHalvings = 4;
+    for (int h = 0; h < kHalvings; ++h) {
+      Vec3 candidate = target;
+      snap(candidate);
+      const PathCost after = local_cost(prev, candidate, next);
+      if (after < before) {
+        Waypoints trial = gbest_;
+        trial.col(i) = candidate;
+        const PathCost total = evaluate(trial);
+        if (total < gbest_cost_) {
+          gbest_ = trial;
+          gbest_cost_ = total;
+        }
+        return;
+      }
+      target = 0.5F * (target + here);
+    }
+  }
+
+  void finish_iteration_work(bool count_iteration) {
+    cursor_ = 0;
+    phase_ = Phase::kSwarm;
+    if (count_iteration) ++iteration_;
+    if (!gbest_cost_.feasible()) {
+      stall_reference_ = gbest_cost_.length;
+      stall_since_ = iteration_;
+    } else if (!count_iteration || gbest_cost_.length < stall_reference_ * (1.0F - params_.error_factor) ||
+               stall_reference_ < 0.0F) {
+      stall_reference_ = gbest_cost_.length;
+      stall_since_ = iteration_;
+    } else if (params_.stop_on_error_factor && iteration_ - stall_since_ >= params_.stall_iterations) {
+      finish(StopReason::kConverged);
+      return;
+    }
+    if (iteration_ >= params_.max_iterations) finish(StopReason::kIterationLimit);
+  }
+
+  void finish(StopReason why) {
+    phase_ = Phase::kDone;
+    stop_reason_ = why;
+  }
+
+  // --- helpers ------------------------------------------------------------
+
+  // Insertion sort of the waypoints by their projection on S->D, so a random
+  // particle starts as a path that goes forward rather than a zig-zag.
+  void sort_along_route(Waypoints& x) const {
+    const Vec3 dir = goal_ - start_;
+    const int n = params_.waypoints;
+    for (int i = 1; i < n; ++i) {
+      const Vec3 key = x.col(i);
+      const float kp = along(key, dir);
+      int j = i - 1;
+      while (j >= 0 && along(x.col(j), dir) > kp) {
+        x.col(j + 1) = x.col(j);
+        --j;
+      }
+      x.col(j + 1) = key;
+    }
+  }
+  float along(const Vec3& p, const Vec3& dir) const {
+    const Vec3 r = p - start_;
+    return r.x() * dir.x() + r.y() * dir.y() + r.z() * dir.z();
+  }
+
+  // Clamp into the grid, round onto the lattice, repair waypoints in obstacles.
+  void settle(Waypoints& x) const {
+    for (int i = 0; i < params_.waypoints; ++i) {
+      Vec3 p = x.col(i);
+      for (int a = 0; a < 3; ++a) p(a) = p(a) < 0.0F ? 0.0F : (p(a) > upper_(a) ? upper_(a) : p(a));
+      snap(p);
+      if (params_.repair_radius > 0U && !point_free(*grid_, p)) repair(p);
+      x.col(i) = p;
+    }
+  }
+
+  static void snap(Vec3& p) {
+    for (int a = 0; a < 3; ++a) p(a) = snap_to_lattice(p(a));
+  }
+
+  // The paper's repair: a waypoint inside an obstacle is relocated outside it,
+  // to the centre of the nearest free cell within repair_radius (Chebyshev
+  // shells, nearest by Euclidean distance within the first shell that has one).
+  void repair(Vec3& p) const {
+    const Cell c{round_to_cell(p.x()), round_to_cell(p.y()), round_to_cell(p.z())};
+    const int radius = params_.repair_radius;
+    for (int r = 1; r <= radius; ++r) {
+      bool found = false;
+      float best_d2 = 0.0F;
+      Cell best{0, 0, 0};
+      for (int dz = -r; dz <= r; ++dz)
+        for (int dy = -r; dy <= r; ++dy)
+          for (int dx = -r; dx <= r; ++dx) {
+            const bool on_shell = dx == -r || dx == r || dy == -r || dy == r || dz == -r || dz == r;
+            const Cell q{c.x + dx, c.y + dy, c.z + dz};
+            if (!on_shell || grid_->blocked(q)) continue;
+            const float ex = static_cast<float>(q.x) - p.x();
+            const float ey = static_cast<float>(q.y) - p.y();
+            const float ez = static_cast<float>(q.z) - p.z();
+            const float d2 = ex * ex + ey * ey + ez * ez;
+            if (!found || d2 < best_d2) {
+              found = true;
+              best_d2 = d2;
+              best = q;
+            }
+          }
+      if (found) {
+        p = cell_centre(best);
+        return;
+      }
+    }
+    // Nothing free nearby: leave it; the cost counts the collision.
+  }
+  static std::int32_t round_to_cell(float v) {
+    std::int32_t lattice = 0;
+    to_lattice(v, lattice);
+    return (lattice + kLatticeScale / 2) >> 8;  // floor((lattice + 128) / 256); v >= 0 here
+  }
+
+  PathCost evaluate(const Waypoints& x) {
+    ++evaluations_;
+    PathCost total{0U, 0.0F};
+    Vec3 prev = start_;
+    for (int i = 0; i <= params_.waypoints; ++i) {
+      const Vec3 next = i == params_.waypoints ? goal_ : Vec3(x.col(i));
+      const PathCost c = segment_cost(*grid_, prev, next, kMaxBlockedPerSegment);
+      total.blocked_cells += c.blocked_cells;
+      total.length = total.length + c.length;
+      prev = next;
+    }
+    return total;
+  }
+
+  PathCost local_cost(const Vec3& a, const Vec3& b, const Vec3& c) const {
+    const PathCost ab = segment_cost(*grid_, a, b, kMaxBlockedPerSegment);
+    const PathCost bc = segment_cost(*grid_, b, c, kMaxBlockedPerSegment);
+    return PathCost{ab.blocked_cells + bc.blocked_cells, ab.length + bc.length};
+  }
+
+  void offer_gbest(const Waypoints& x, const PathCost& c) {
+    if (!has_gbest() || c < gbest_cost_) {
+      gbest_ = x;
+      gbest_cost_ = c;
+    }
+  }
+
+  const Grid* grid_ = nullptr;
+  Params params_{};
+  Xorshift32 rng_{};
+  Vec3 start_{Vec3::Zero()};
+  Vec3 goal_{Vec3::Zero()};
+  Vec3 upper_{Vec3::Zero()};  // largest cell-centre coordinate on each axis
+
+  Waypoints x_[static_cast<std::size_t>(MaxParticles)];      // positions
+  Waypoints v_[static_cast<std::size_t>(MaxParticles)];      // velocities
+  Waypoints pbest_[static_cast<std::size_t>(MaxParticles)];  // particle bests
+  PathCost cost_[static_cast<std::size_t>(MaxParticles)];
+  PathCost pbest_cost_[static_cast<std::size_t>(MaxParticles)];
+  bool improved_[static_cast<std::size_t>(MaxParticles)];    // last move improved pbest: adaptive inertia keeps momentum
+  Waypoints gbest_{Waypoints::Zero()};
+  PathCost gbest_cost_{UINT32_MAX, 0.0F};
+
+  Phase phase_ = Phase::kIdle;
+  StopReason stop_reason_ = StopReason::kNone;
+  int cursor_ = 0;
+  std::uint16_t iteration_ = 0;
+  std::uint16_t stall_since_ = 0;
+  float stall_reference_ = -1.0F;
+  std::uint32_t evaluations_ = 0;
+};
+
+}  // namespace mpso

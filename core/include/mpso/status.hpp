@@ -1,0 +1,64 @@
+// Every way a core call can end. The core never throws and never aborts: a
+// caller gets one of these values and a one-line message for it.
+#pragma once
+
+#include <cstdint>
+
+namespace mpso {
+
+enum class Status : std::uint8_t {
+  kOk = 0,            // a collision-free path is available
+  kRunning,           // step(): the search goes on, call again
+  kInvalidExtent,     // grid extent is zero or larger than the compiled capacity
+  kStartOutsideGrid,  // start cell is not inside the grid extent
+  kGoalOutsideGrid,   // goal cell is not inside the grid extent
+  kStartBlocked,      // start cell is occupied
+  kGoalBlocked,       // goal cell is occupied
+  kStartEqualsGoal,   // nothing to plan
+  kInvalidParameter,  // a parameter is non-finite, out of range or over a capacity
+  kNotStarted,        // step() or a result was asked for before a successful start()
+  kUnreachable,       // proven: no free, face-connected route joins start and goal
+  kNoPathFound,       // the search ended without a collision-free path
+};
+
+// Number of enumerators; keep in step with the enum (a test walks them all).
+constexpr std::uint8_t kStatusCount = 12;
+
+constexpr const char* status_message(Status s) {
+  switch (s) {
+    case Status::kOk: return "ok: collision-free path found";
+    case Status::kRunning: return "running: search not finished";
+    case Status::kInvalidExtent: return "invalid grid extent: zero or larger than the compiled capacity";
+    case Status::kStartOutsideGrid: return "start cell is outside the grid";
+    case Status::kGoalOutsideGrid: return "goal cell is outside the grid";
+    case Status::kStartBlocked: return "start cell is inside an obstacle";
+    case Status::kGoalBlocked: return "goal cell is inside an obstacle";
+    case Status::kStartEqualsGoal: return "start and goal are the same cell";
+    case Status::kInvalidParameter: return "invalid parameter: non-finite, out of range or over capacity";
+    case Status::kNotStarted: return "planner not started";
+    case Status::kUnreachable: return "goal unreachable: no free route joins start and goal";
+    case Status::kNoPathFound: return "no collision-free path found";
+  }
+  return "unknown status";
+}
+
+// Short machine-readable names, used in the front end's JSON output.
+constexpr const char* status_name(Status s) {
+  switch (s) {
+    case Status::kOk: return "ok";
+    case Status::kRunning: return "running";
+    case Status::kInvalidExtent: return "invalid_extent";
+    case Status::kStartOutsideGrid: return "start_outside_grid";
+    case Status::kGoalOutsideGrid: return "goal_outside_grid";
+    case Status::kStartBlocked: return "start_blocked";
+    case Status::kGoalBlocked: return "goal_blocked";
+    case Status::kStartEqualsGoal: return "start_equals_goal";
+    case Status::kInvalidParameter: return "invalid_parameter";
+    case Status::kNotStarted: return "not_started";
+    case Status::kUnreachable: return "unreachable";
+    case Status::kNoPathFound: return "no_path";
+  }
+  return "unknown";
+}
+
+}  // namespace mpso

@@ -1,0 +1,1 @@
+# Host front end (mpso-plan): see README.
