@@ -15,3 +15,10 @@ target_compile_options(mpso_core_freestanding_check PRIVATE -fno-exceptions -fno
 add_test(NAME core_references_no_allocator
   COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJECTS=$<TARGET_OBJECTS:mpso_core_freestanding_check>
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_allocator.cmake)
+
+# Suites owned by other parts of the project, each in its own folder.
+foreach(part frontend determinism hardening fuzz)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
