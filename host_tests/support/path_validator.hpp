@@ -2,7 +2,7 @@
 //
 // Shares no code with core/segment.hpp: for every cell near the segment it
 // decides "does the closed segment meet this closed unit cube?" with the slab
-// method in exact rational arithmetic (128-bit cross products), so a bug in
+// method in exact rational arithmetic (64-bit cross products, exact for every grid size the core accepts), so a bug in
 // the core's traversal cannot hide behind the same bug here. Slow by design.
 #pragma once
 
@@ -13,7 +13,8 @@
 namespace mpso_test {
 
 using i64 = std::int64_t;
-using i128 = __int128;
+// Cross products of lattice spans: at most (2^21)^2 = 2^42 for any grid the core accepts.
+using wide = std::int64_t;
 
 // Exact lattice index of v in 1/256 cells, or false when v is not on it.
 inline bool exact_lattice(double v, i64& out) {
@@ -28,7 +29,7 @@ inline bool exact_lattice(double v, i64& out) {
 // axis is [num_lo/den, num_hi/den]; intersect them all with [0, 1].
 inline bool segment_meets_cell(const i64 p0[3], const i64 p1[3], const i64 c[3]) {
   // Running intersection [lo_n/lo_d, hi_n/hi_d] with positive denominators.
-  i128 lo_n = 0, lo_d = 1, hi_n = 1, hi_d = 1;
+  wide lo_n = 0, lo_d = 1, hi_n = 1, hi_d = 1;
   for (int a = 0; a < 3; ++a) {
     const i64 box_lo = c[a] * 256, box_hi = (c[a] + 1) * 256;
     const i64 d = p1[a] - p0[a];
@@ -36,9 +37,9 @@ inline bool segment_meets_cell(const i64 p0[3], const i64 p1[3], const i64 c[3])
       if (p0[a] < box_lo || p0[a] > box_hi) return false;
       continue;
     }
-    i128 n0 = box_lo - p0[a], n1 = box_hi - p0[a], den = d;
+    wide n0 = box_lo - p0[a], n1 = box_hi - p0[a], den = d;
     if (den < 0) { n0 = -n0; n1 = -n1; den = -den; }
-    if (n0 > n1) { const i128 t = n0; n0 = n1; n1 = t; }
+    if (n0 > n1) { const wide t = n0; n0 = n1; n1 = t; }
     if (n0 * lo_d > lo_n * den) { lo_n = n0; lo_d = den; }
     if (n1 * hi_d < hi_n * den) { hi_n = n1; hi_d = den; }
   }

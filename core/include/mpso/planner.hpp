@@ -179,6 +179,7 @@ class Planner {
     for (int i = 0; i < n; ++i)
       for (int a = 0; a < 3; ++a) v_[k](a, i) = rng_.uniform(-params_.max_speed, params_.max_speed);
     settle(x);
+    ++evaluations_;
     cost_[k] = evaluate(x);
     pbest_[k] = x;
     pbest_cost_[k] = cost_[k];
@@ -206,6 +207,7 @@ class Planner {
       }
     }
     settle(x);
+    ++evaluations_;
     cost_[k] = evaluate(x);
     improved_[k] = cost_[k] < pbest_cost_[k];
     if (improved_[k]) {
@@ -222,7 +224,9 @@ class Planner {
     const Vec3 prev = i == 0 ? start_ : Vec3(gbest_.col(i - 1));
     const Vec3 next = i == params_.waypoints - 1 ? goal_ : Vec3(gbest_.col(i + 1));
     const Vec3 here = gbest_.col(i);
-    ++evaluations_;  // the trials below cost about one evaluation; an accepted move adds one more
+    // A refinement trial counts as one evaluation: at most kHalvings pairs of
+    // short segments, and one re-summed path when a move is accepted.
+    ++evaluations_;
     const PathCost before = local_cost(prev, here, next);
     Vec3 target = 0.5F * (prev + next);
     constexpr int kHalvings = 4;
@@ -344,8 +348,7 @@ class Planner {
     return (lattice + kLatticeScale / 2) >> 8;  // floor((lattice + 128) / 256); v >= 0 here
   }
 
-  PathCost evaluate(const Waypoints& x) {
-    ++evaluations_;
+  PathCost evaluate(const Waypoints& x) const {
     PathCost total{0U, 0.0F};
     Vec3 prev = start_;
     for (int i = 0; i <= params_.waypoints; ++i) {

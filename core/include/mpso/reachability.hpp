@@ -41,7 +41,7 @@ Status check_reachable(const Grid& grid, const Cell& start, const Cell& goal, Gr
     return false;
   };
   // `reached.blocked` is true outside the extent, so contains() guards neighbours.
-  const std::uint64_t max_sweeps = static_cast<std::uint64_t>(e.x) * e.y * e.z;
+  const std::uint64_t max_sweeps = static_cast<std::uint64_t>(e.x) * static_cast<std::uint64_t>(e.y) * static_cast<std::uint64_t>(e.z);
   for (std::uint64_t sweep = 0; sweep < max_sweeps; ++sweep) {
     bool changed = false;
     for (int z = 0; z < e.z; ++z)

@@ -1,0 +1,93 @@
+#include <doctest/doctest.h>
+
+#include "mpso/occupancy_grid.hpp"
+#include "mpso/xorshift.hpp"
+
+using Grid25 = mpso::OccupancyGrid<25, 25, 25>;
+using Small = mpso::OccupancyGrid<7, 5, 3>;
+
+static Grid25 g_grid;  // large objects live in static storage, as on a target
+
+TEST_CASE("grid storage is one bit per cell") {
+  CHECK(Grid25::kCellCount == 15625U);
+  CHECK(Grid25::kByteCount == 1954U);
+  CHECK(sizeof(Grid25) == 1954U + sizeof(mpso::Cell) + 2U);  // bits, extent, padding
+  CHECK(Small::kByteCount == 14U);
+}
+
+TEST_CASE("set, test and clear cells; outside the extent is blocked") {
+  Small g;
+  CHECK(g.extent() == mpso::Cell{7, 5, 3});
+  CHECK_FALSE(g.blocked(0, 0, 0));
+  g.set(6, 4, 2);
+  CHECK(g.blocked(6, 4, 2));
+  CHECK_FALSE(g.blocked(5, 4, 2));
+  CHECK(g.occupied_count() == 1U);
+  g.set(6, 4, 2, false);
+  CHECK_FALSE(g.blocked(6, 4, 2));
+  CHECK(g.blocked(-1, 0, 0));
+  CHECK(g.blocked(7, 0, 0));
+  CHECK(g.blocked(0, 5, 0));
+  CHECK(g.blocked(0, 0, 3));
+  g.set(100, 0, 0);  // ignored, not written out of bounds
+  CHECK(g.occupied_count() == 0U);
+}
+
+TEST_CASE("extent can shrink below capacity and is validated") {
+  Small g;
+  CHECK(g.reset(0, 5, 3) == mpso::Status::kInvalidExtent);
+  CHECK(g.reset(8, 5, 3) == mpso::Status::kInvalidExtent);
+  CHECK(g.reset(7, 5, -1) == mpso::Status::kInvalidExtent);
+  CHECK(g.extent() == mpso::Cell{7, 5, 3});  // unchanged by a refused reset
+  REQUIRE(g.reset(4, 2, 1) == mpso::Status::kOk);
+  CHECK_FALSE(g.blocked(3, 1, 0));
+  CHECK(g.blocked(4, 1, 0));
+  CHECK(g.blocked(3, 2, 0));
+  CHECK(g.blocked(0, 0, 1));
+}
+
+TEST_CASE("fill_box is inclusive and clipped") {
+  REQUIRE(g_grid.reset(25, 25, 25) == mpso::Status::kOk);
+  g_grid.fill_box({{10, 10, 0}, {14, 14, 20}});
+  CHECK(g_grid.occupied_count() == 5U * 5U * 21U);
+  CHECK(g_grid.blocked(10, 10, 0));
+  CHECK(g_grid.blocked(14, 14, 20));
+  CHECK_FALSE(g_grid.blocked(14, 14, 21));
+  CHECK_FALSE(g_grid.blocked(9, 10, 0));
+  g_grid.clear();
+  g_grid.fill_box({{-5, 20, 23}, {2, 40, 99}});
+  CHECK(g_grid.occupied_count() == 3U * 5U * 2U);
+  g_grid.clear();
+  g_grid.fill_box({{5, 5, 5}, {4, 5, 5}});  // inverted: nothing
+  CHECK(g_grid.occupied_count() == 0U);
+}
+
+TEST_CASE("inflate equals a brute-force cube dilation") {
+  mpso::Xorshift32 rng(7);
+  for (int clearance = 0; clearance <= 3; ++clearance) {
+    Small g, original;
+    for (int i = 0; i < 6; ++i) {
+      const int x = static_cast<int>(rng.below(7)), y = static_cast<int>(rng.below(5)), z = static_cast<int>(rng.below(3));
+      g.set(x, y, z);
+      original.set(x, y, z);
+    }
+    REQUIRE(g.inflate(clearance) == mpso::Status::kOk);
+    for (int z = 0; z < 3; ++z)
+      for (int y = 0; y < 5; ++y)
+        for (int x = 0; x < 7; ++x) {
+          bool near = false;
+          for (int dz = -clearance; dz <= clearance; ++dz)
+            for (int dy = -clearance; dy <= clearance; ++dy)
+              for (int dx = -clearance; dx <= clearance; ++dx)
+                near = near || (original.contains(x + dx, y + dy, z + dz) && original.blocked(x + dx, y + dy, z + dz));
+          CAPTURE(clearance);
+          CAPTURE(x);
+          CAPTURE(y);
+          CAPTURE(z);
+          CHECK(g.blocked(x, y, z) == near);
+        }
+  }
+  Small g;
+  CHECK(g.inflate(-1) == mpso::Status::kInvalidParameter);
+  CHECK(g.inflate(8) == mpso::Status::kInvalidParameter);
+}

@@ -1,0 +1,241 @@
+// The planner against independent path validation, plus its contract:
+// determinism, incremental stepping, bounded steps and every error status.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <string>
+
+#include "mpso/mpso.hpp"
+#include "support/path_validator.hpp"
+
+#ifndef MPSO_TEST_SEEDS
+#define MPSO_TEST_SEEDS 20
+#endif
+
+namespace {
+
+using Grid = mpso::OccupancyGrid<25, 25, 25>;
+using Planner = mpso::Planner<Grid, 10, 8>;
+
+// Static storage: the planner and grids are too big for a target's test stack.
+Grid g_grid;
+Grid g_scratch;
+Planner g_planner;
+Planner g_other;
+
+struct Checked {
+  bool valid;
+  std::string why;
+  double length;
+};
+
+// Independent check of the planner's best path: end points exact, every
+// segment free by brute force, and the reported length re-computed.
+Checked check_path(const Grid& grid, const Planner& p, const mpso::Cell& s, const mpso::Cell& d) {
+  const int n = p.best_point_count();
+  const mpso::Vec3 first = p.best_point(0), last = p.best_point(n - 1);
+  if (first != mpso::cell_centre(s) || last != mpso::cell_centre(d)) return {false, "end points", 0.0};
+  const int extent[3] = {grid.extent().x, grid.extent().y, grid.extent().z};
+  const auto blocked = [&grid](int x, int y, int z) { return grid.blocked(x, y, z); };
+  double length = 0.0;
+  for (int i = 0; i + 1 < n; ++i) {
+    const mpso::Vec3 a = p.best_point(i), b = p.best_point(i + 1);
+    const double pa[3] = {a.x(), a.y(), a.z()}, pb[3] = {b.x(), b.y(), b.z()};
+    std::string why;
+    if (!mpso_test::brute_force_segment_free(blocked, extent, pa, pb, &why)) {
+      return {false, "segment " + std::to_string(i) + ": " + why, 0.0};
+    }
+    length += std::sqrt((pb[0] - pa[0]) * (pb[0] - pa[0]) + (pb[1] - pa[1]) * (pb[1] - pa[1]) +
+                        (pb[2] - pa[2]) * (pb[2] - pa[2]));
+  }
+  if (std::fabs(length - static_cast<double>(p.best_cost().length)) > 1e-4 * length) {
+    return {false, "reported length differs from the path's", length};
+  }
+  return {true, "", length};
+}
+
+bool same_bits(const Planner& a, const Planner& b) {
+  if (a.best_point_count() != b.best_point_count()) return false;
+  for (int i = 0; i < a.best_point_count(); ++i) {
+    const mpso::Vec3 pa = a.best_point(i), pb = b.best_point(i);
+    if (std::memcmp(pa.data(), pb.data(), sizeof(float) * 3U) != 0) return false;
+  }
+  const float la = a.best_cost().length, lb = b.best_cost().length;
+  return std::memcmp(&la, &lb, sizeof(float)) == 0;
+}
+
+double straight_length(const mpso::Cell& s, const mpso::Cell& d) {
+  const double dx = d.x - s.x, dy = d.y - s.y, dz = d.z - s.z;
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+}  // namespace
+
+TEST_CASE("paper environments: every seed gives a valid path, both presets") {
+  const mpso::EnvironmentSpec* envs[] = {&mpso::kPaperEnv1, &mpso::kPaperEnv2};
+  const mpso::Params presets[] = {mpso::paper_preset(), mpso::tuned_preset()};
+  for (const mpso::EnvironmentSpec* env : envs) {
+    REQUIRE(mpso::load_environment(*env, g_grid) == mpso::Status::kOk);
+    // The straight line is blocked, so the planner must really plan.
+    CHECK_FALSE(mpso::segment_free(g_grid, mpso::cell_centre(env->start), mpso::cell_centre(env->goal)));
+    for (const mpso::Params& params : presets) {
+      for (std::uint32_t seed = 1; seed <= MPSO_TEST_SEEDS; ++seed) {
+        CAPTURE(env->name);
+        CAPTURE(seed);
+        CAPTURE(params.refine_gbest);
+        REQUIRE(g_planner.plan(g_grid, env->start, env->goal, params, seed) == mpso::Status::kOk);
+        const Checked c = check_path(g_grid, g_planner, env->start, env->goal);
+        CAPTURE(c.why);
+        REQUIRE(c.valid);
+        CHECK(c.length > straight_length(env->start, env->goal));
+        // The paper's printed parameters (w = 0.02) can settle on long detours;
+        // the tuned preset must stay close to the straight line.
+        CHECK(c.length < (params.refine_gbest ? 1.5 : 3.0) * straight_length(env->start, env->goal));
+      }
+    }
+  }
+}
+
+TEST_CASE("the tuned preset beats the paper preset on paper-env2") {
+  REQUIRE(mpso::load_environment(mpso::kPaperEnv2, g_grid) == mpso::Status::kOk);
+  double paper = 0.0, tuned = 0.0, paper_evals = 0.0, tuned_evals = 0.0;
+  for (std::uint32_t seed = 1; seed <= MPSO_TEST_SEEDS; ++seed) {
+    REQUIRE(g_planner.plan(g_grid, mpso::kPaperEnv2.start, mpso::kPaperEnv2.goal, mpso::paper_preset(), seed) ==
+            mpso::Status::kOk);
+    paper += static_cast<double>(g_planner.best_cost().length);
+    paper_evals += g_planner.progress().evaluations;
+    REQUIRE(g_planner.plan(g_grid, mpso::kPaperEnv2.start, mpso::kPaperEnv2.goal, mpso::tuned_preset(), seed) ==
+            mpso::Status::kOk);
+    tuned += static_cast<double>(g_planner.best_cost().length);
+    tuned_evals += g_planner.progress().evaluations;
+  }
+  CAPTURE(paper);
+  CAPTURE(tuned);
+  CAPTURE(paper_evals);
+  CAPTURE(tuned_evals);
+  CHECK(tuned < paper);
+  CHECK(tuned_evals < paper_evals);
+}
+
+TEST_CASE("same seed, same waypoints to the bit; other seeds differ") {
+  REQUIRE(mpso::load_environment(mpso::kPaperEnv2, g_grid) == mpso::Status::kOk);
+  const mpso::Cell s = mpso::kPaperEnv2.start, d = mpso::kPaperEnv2.goal;
+  int differing = 0;
+  for (std::uint32_t seed = 1; seed <= 5; ++seed) {
+    REQUIRE(g_planner.plan(g_grid, s, d, mpso::tuned_preset(), seed) == mpso::Status::kOk);
+    REQUIRE(g_other.plan(g_grid, s, d, mpso::tuned_preset(), seed) == mpso::Status::kOk);
+    CHECK(same_bits(g_planner, g_other));
+    REQUIRE(g_other.plan(g_grid, s, d, mpso::tuned_preset(), seed + 100U) == mpso::Status::kOk);
+    differing += same_bits(g_planner, g_other) ? 0 : 1;
+  }
+  CHECK(differing == 5);
+}
+
+TEST_CASE("step(budget) reaches the same result as plan(), never exceeding its budget") {
+  REQUIRE(mpso::load_environment(mpso::kPaperEnv1, g_grid) == mpso::Status::kOk);
+  const mpso::Cell s = mpso::kPaperEnv1.start, d = mpso::kPaperEnv1.goal;
+  const mpso::Params params = mpso::tuned_preset();
+  REQUIRE(g_other.plan(g_grid, s, d, params, 42U) == mpso::Status::kOk);
+  for (std::uint32_t budget : {1U, 3U, 7U, 64U}) {
+    CAPTURE(budget);
+    REQUIRE(g_planner.start(g_grid, s, d, params, 42U) == mpso::Status::kOk);
+    CHECK(g_planner.status() == mpso::Status::kRunning);
+    mpso::Status st = mpso::Status::kRunning;
+    std::uint32_t calls = 0;
+    while (st == mpso::Status::kRunning && calls < 100000U) {
+      const std::uint32_t before = g_planner.progress().evaluations;
+      st = g_planner.step(budget);
+      const std::uint32_t after = g_planner.progress().evaluations;
+      REQUIRE(after - before <= budget);
+      REQUIRE(after > before);  // every call makes progress until the end
+      ++calls;
+      // The best path so far is always readable and starts and ends right.
+      REQUIRE(g_planner.best_point(0) == mpso::cell_centre(s));
+      REQUIRE(g_planner.best_point(g_planner.best_point_count() - 1) == mpso::cell_centre(d));
+    }
+    CHECK(st == mpso::Status::kOk);
+    CHECK(same_bits(g_planner, g_other));
+    CHECK(g_planner.progress().evaluations == g_other.progress().evaluations);
+    CHECK(g_planner.step(budget) == mpso::Status::kOk);  // finished stays finished
+  }
+}
+
+TEST_CASE("the search stops by the error factor, the iteration cap or the evaluation cap") {
+  REQUIRE(mpso::load_environment(mpso::kPaperEnv1, g_grid) == mpso::Status::kOk);
+  const mpso::Cell s = mpso::kPaperEnv1.start, d = mpso::kPaperEnv1.goal;
+  mpso::Params p = mpso::paper_preset();
+  REQUIRE(g_planner.plan(g_grid, s, d, p, 5U) == mpso::Status::kOk);
+  CHECK(g_planner.progress().stop_reason == mpso::StopReason::kConverged);
+  CHECK(g_planner.progress().iteration < p.max_iterations);
+
+  p.stop_on_error_factor = false;
+  p.max_iterations = 30;
+  REQUIRE(g_planner.plan(g_grid, s, d, p, 5U) == mpso::Status::kOk);
+  CHECK(g_planner.progress().stop_reason == mpso::StopReason::kIterationLimit);
+  CHECK(g_planner.progress().iteration == 30);
+  CHECK(g_planner.progress().evaluations == 10U + 30U * 10U);
+
+  p.max_evaluations = 55;
+  REQUIRE(g_planner.plan(g_grid, s, d, p, 5U) == mpso::Status::kOk);
+  CHECK(g_planner.progress().stop_reason == mpso::StopReason::kEvaluationLimit);
+  CHECK(g_planner.progress().evaluations == 55U);
+}
+
+TEST_CASE("every invalid start reports its own status") {
+  REQUIRE(mpso::load_environment(mpso::kPaperEnv2, g_grid) == mpso::Status::kOk);
+  const mpso::Params p = mpso::tuned_preset();
+  const mpso::Cell d = mpso::kPaperEnv2.goal;
+  CHECK(g_planner.plan(g_grid, {-1, 2, 2}, d, p, 1U) == mpso::Status::kStartOutsideGrid);
+  CHECK(g_planner.plan(g_grid, {2, 2, 25}, d, p, 1U) == mpso::Status::kStartOutsideGrid);
+  CHECK(g_planner.plan(g_grid, {2, 2, 2}, {25, 0, 0}, p, 1U) == mpso::Status::kGoalOutsideGrid);
+  CHECK(g_planner.plan(g_grid, {12, 12, 5}, d, p, 1U) == mpso::Status::kStartBlocked);
+  CHECK(g_planner.plan(g_grid, {2, 2, 2}, {12, 12, 5}, p, 1U) == mpso::Status::kGoalBlocked);
+  CHECK(g_planner.plan(g_grid, {2, 2, 2}, {2, 2, 2}, p, 1U) == mpso::Status::kStartEqualsGoal);
+  // A refused start leaves the planner not started.
+  CHECK(g_planner.status() == mpso::Status::kNotStarted);
+  CHECK(g_planner.step(10U) == mpso::Status::kNotStarted);
+}
+
+TEST_CASE("non-finite and out-of-range parameters are refused") {
+  REQUIRE(mpso::load_environment(mpso::kPaperEnv1, g_grid) == mpso::Status::kOk);
+  const mpso::Cell s = mpso::kPaperEnv1.start, d = mpso::kPaperEnv1.goal;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  const auto refused = [&](mpso::Params p) {
+    return g_planner.start(g_grid, s, d, p, 1U) == mpso::Status::kInvalidParameter;
+  };
+  mpso::Params p = mpso::tuned_preset();
+  CHECK(g_planner.start(g_grid, s, d, p, 1U) == mpso::Status::kOk);
+  p = mpso::tuned_preset(); p.inertia = nan; CHECK(refused(p));
+  p = mpso::tuned_preset(); p.inertia_improved = inf; CHECK(refused(p));
+  p = mpso::tuned_preset(); p.c1 = -1.0F; CHECK(refused(p));
+  p = mpso::tuned_preset(); p.c2 = nan; CHECK(refused(p));
+  p = mpso::tuned_preset(); p.max_speed = 0.0F; CHECK(refused(p));
+  p = mpso::tuned_preset(); p.max_speed = inf; CHECK(refused(p));
+  p = mpso::tuned_preset(); p.max_speed = nan; CHECK(refused(p));
+  p = mpso::tuned_preset(); p.error_factor = nan; CHECK(refused(p));
+  p = mpso::tuned_preset(); p.error_factor = 2.0F; CHECK(refused(p));
+  p = mpso::tuned_preset(); p.particles = 0; CHECK(refused(p));
+  p = mpso::tuned_preset(); p.particles = 11; CHECK(refused(p));  // over Planner capacity 10
+  p = mpso::tuned_preset(); p.waypoints = 0; CHECK(refused(p));
+  p = mpso::tuned_preset(); p.waypoints = 9; CHECK(refused(p));  // over capacity 8
+  p = mpso::tuned_preset(); p.max_iterations = 0; CHECK(refused(p));
+  p = mpso::tuned_preset(); p.stall_iterations = 0; CHECK(refused(p));
+  p = mpso::tuned_preset(); p.repair_radius = 200; CHECK(refused(p));
+}
+
+TEST_CASE("a sealed goal ends in no path, never in a blocked path reported valid") {
+  REQUIRE(g_grid.reset(25, 25, 25) == mpso::Status::kOk);
+  g_grid.fill_box({{18, 18, 18}, {24, 24, 24}});
+  g_grid.set(21, 21, 21, false);  // the goal, enclosed
+  const mpso::Cell s{2, 2, 2}, d{21, 21, 21};
+  mpso::Params p = mpso::tuned_preset();
+  p.max_iterations = 40;
+  CHECK(g_planner.plan(g_grid, s, d, p, 3U) == mpso::Status::kNoPathFound);
+  CHECK_FALSE(g_planner.best_cost().feasible());
+  CHECK(g_planner.progress().stop_reason == mpso::StopReason::kIterationLimit);
+  CHECK(mpso::check_reachable(g_grid, s, d, g_scratch) == mpso::Status::kUnreachable);
+}
