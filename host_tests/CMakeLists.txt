@@ -22,3 +22,10 @@ foreach(part frontend determinism hardening fuzz)
     add_subdirectory(${part})
   endif()
 endforeach()
+
+# The check itself must be able to fail: it rejects an object that allocates.
+add_library(mpso_allocator_canary OBJECT allocator_canary.cpp)
+add_test(NAME core_allocator_check_rejects_canary
+  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJECTS=$<TARGET_OBJECTS:mpso_allocator_canary>
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_allocator.cmake)
+set_tests_properties(core_allocator_check_rejects_canary PROPERTIES WILL_FAIL TRUE)

@@ -1,6 +1,4 @@
 # Fails when an object of the core references an allocator or exception runtime.
-separate_arguments(objs UNIX_COMMAND "${OBJECTS}")
-string(REPLACE ";" " " objs_text "${OBJECTS}")
 set(forbidden "malloc|calloc|realloc|free|_Znwm|_Znam|_Znwj|_Znaj|_ZdlPv|_ZdaPv|__cxa_allocate_exception|__cxa_throw|_sbrk|posix_memalign|aligned_alloc")
 foreach(obj IN LISTS OBJECTS)
   execute_process(COMMAND ${NM} -u ${obj} OUTPUT_VARIABLE undefined RESULT_VARIABLE rc)
