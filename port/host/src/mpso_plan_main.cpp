@@ -1,0 +1,172 @@
+// mpso-plan: reads a scenario, proves the goal reachable, runs the MPSO and
+// reports the path (human summary, --json, --svg). Exit status 0 path,
+// 2 bad input, 3 no path. Every error reaches the user as one line on stderr.
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <string>
+
+#include "cli_options.hpp"
+#include "mpso/mpso.hpp"
+#include "mpso_host/result.hpp"
+#include "mpso_host/scenario.hpp"
+#include "mpso_host/svg.hpp"
+#include "plan_run.hpp"
+
+namespace {
+
+constexpr int kExitPath = 0;
+constexpr int kExitBadInput = 2;
+constexpr int kExitNoPath = 3;
+
+int bad_input(const std::string& message) {
+  std::fprintf(stderr, "mpso-plan: %s\n", message.c_str());
+  return kExitBadInput;
+}
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+std::string cell_text(const mpso::Cell& c) {
+  return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ", " + std::to_string(c.z) + ")";
+}
+
+mpso::Params preset_params(const std::string& name) {
+  if (name == "paper") return mpso::paper_preset();
+  if (name == "plain-pso") return mpso::plain_pso_preset();
+  return mpso::tuned_preset();
+}
+
+float straight_line(const mpso_host::Scenario& s) {
+  const auto d = [](int a, int b) { return static_cast<float>(b - a); };
+  const float dx = d(s.start.x, s.goal.x), dy = d(s.start.y, s.goal.y), dz = d(s.start.z, s.goal.z);
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+const char* stop_text(const mpso_host::RunOutcome& o, const mpso::Params& p) {
+  if (o.result.iterations >= p.max_iterations) return "iteration limit";
+  return "converged";
+}
+
+void print_summary(const mpso_host::CliOptions& opt, const mpso_host::Scenario& s, const mpso::Params& p,
+                   const mpso_host::RunOutcome& o) {
+  using mpso_host::format_float;
+  std::printf("scenario    %s (%dx%dx%d, %zu boxes, %zu cells), grid capacity %s\n", s.name.c_str(), s.extent[0],
+              s.extent[1], s.extent[2], s.boxes.size(), s.cells.size(), o.capacity.c_str());
+  std::printf("preset      %s, seed %u, %u particles, %u waypoints\n", opt.preset.c_str(), opt.seed,
+              static_cast<unsigned>(p.particles), static_cast<unsigned>(p.waypoints));
+  std::printf("start/goal  %s -> %s\n", cell_text(s.start).c_str(), cell_text(s.goal).c_str());
+  std::printf("status      %s (%s)\n", mpso::status_name(o.status), mpso::status_message(o.status));
+  const float line = straight_line(s);
+  if (o.status == mpso::Status::kOk) {
+    std::printf("length      %s (straight line %s, +%.1f%%)\n", format_float(o.result.length).c_str(),
+                format_float(line).c_str(), static_cast<double>((o.result.length / line - 1.0F) * 100.0F));
+  } else {
+    std::printf("length      - (straight line %s)\n", format_float(line).c_str());
+  }
+  if (o.status != mpso::Status::kUnreachable) {
+    std::printf("iterations  %u (%s), evaluations %u\n", o.result.iterations, stop_text(o, p), o.result.evaluations);
+  }
+  std::printf("time        %.2f ms planning, %.2f ms reachability proof\n", o.plan_ms, o.reach_ms);
+  if (!o.result.waypoints.empty()) {
+    std::printf("waypoints   %zu:", o.result.waypoints.size());
+    for (std::size_t i = 0; i < o.result.waypoints.size(); ++i) {
+      const auto& w = o.result.waypoints[i];
+      std::printf("%s(%s, %s, %s)", i % 4 == 0 ? "\n  " : " ", format_float(w[0]).c_str(),
+                  format_float(w[1]).c_str(), format_float(w[2]).c_str());
+    }
+    std::printf("\n");
+  }
+}
+
+int run(int argc, char** argv) {
+  mpso_host::CliOptions opt;
+  const std::string cli_error = mpso_host::parse_cli(argc, argv, opt);
+  if (!cli_error.empty()) return bad_input(cli_error);
+  if (opt.help) {
+    std::fputs(mpso_host::cli_usage(), stdout);
+    return kExitPath;
+  }
+
+  mpso_host::Scenario scenario;
+  double optimal = 0.0;
+  std::string e;
+  if (!opt.scen.empty()) {
+    if (!ends_with(opt.scenario, ".3dmap")) return bad_input("--scen needs a Moving AI .3dmap as the scenario");
+    e = mpso_host::load_movingai(opt.scenario, opt.scen, static_cast<int>(opt.index), scenario, &optimal);
+  } else {
+    e = mpso_host::load_scenario_file(opt.scenario, scenario);
+    if (e.empty() && scenario.start == mpso_host::kNoCell) {
+      e = opt.scenario + ": a Moving AI map has no start and goal: add --scen FILE.3dscen --index K";
+    }
+  }
+  if (!e.empty()) return bad_input(e);
+
+  mpso::Params params = preset_params(opt.preset);
+  if (opt.particles > mpso_host::kMaxParticles) {
+    return bad_input("--particles " + std::to_string(opt.particles) + " is above this build's capacity of " +
+                     std::to_string(mpso_host::kMaxParticles));
+  }
+  if (opt.waypoints > mpso_host::kMaxWaypoints) {
+    return bad_input("--waypoints " + std::to_string(opt.waypoints) + " is above this build's capacity of " +
+                     std::to_string(mpso_host::kMaxWaypoints));
+  }
+  if (opt.particles > 0) params.particles = static_cast<std::uint16_t>(opt.particles);
+  if (opt.waypoints > 0) params.waypoints = static_cast<std::uint16_t>(opt.waypoints);
+  if (opt.max_iterations > 0) params.max_iterations = static_cast<std::uint16_t>(opt.max_iterations);
+
+  const mpso_host::RunRequest req{&scenario, params, opt.seed, static_cast<int>(opt.clearance)};
+  mpso_host::RunOutcome outcome;
+  if (!mpso_host::run_smallest(req, outcome)) {
+    return bad_input("grid " + std::to_string(scenario.extent[0]) + "x" + std::to_string(scenario.extent[1]) + "x" +
+                     std::to_string(scenario.extent[2]) +
+                     " is larger than every grid this binary was built for (256x256x256, 896x390x255)");
+  }
+  const mpso::Status st = outcome.status;
+  outcome.result.status = mpso::status_name(st);
+  const bool searched = st == mpso::Status::kOk || st == mpso::Status::kNoPathFound || st == mpso::Status::kUnreachable;
+  if (!searched) {
+    std::string m = mpso::status_message(st);
+    if (opt.clearance > 0 && (st == mpso::Status::kStartBlocked || st == mpso::Status::kGoalBlocked)) {
+      m += " (after inflating obstacles by --clearance " + std::to_string(opt.clearance) + ")";
+    }
+    if (st == mpso::Status::kStartOutsideGrid || st == mpso::Status::kStartBlocked ||
+        st == mpso::Status::kStartEqualsGoal) {
+      m += ": start " + cell_text(scenario.start);
+    } else if (st == mpso::Status::kGoalOutsideGrid || st == mpso::Status::kGoalBlocked) {
+      m += ": goal " + cell_text(scenario.goal);
+    }
+    return bad_input(opt.scenario + ": " + m);
+  }
+
+  if (!opt.svg.empty()) {
+    const mpso_host::SvgCaption caption{opt.preset, opt.seed, straight_line(scenario)};
+    std::ofstream svg(opt.svg, std::ios::binary);
+    svg << mpso_host::render_svg(scenario, outcome.result, caption);
+    svg.close();
+    if (!svg) return bad_input("cannot write " + opt.svg);
+  }
+  if (opt.json) {
+    std::fputs(mpso_host::result_to_json(outcome.result).c_str(), stdout);
+  } else {
+    print_summary(opt, scenario, params, outcome);
+    if (optimal > 0.0) std::printf("moving ai   optimal grid length %.8g\n", optimal);
+  }
+  return st == mpso::Status::kOk ? kExitPath : kExitNoPath;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Host code may throw internally (allocation, streams); the user gets a line, not an abort.
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& ex) {
+    std::fprintf(stderr, "mpso-plan: internal error: %s\n", ex.what());
+  } catch (...) {
+    std::fprintf(stderr, "mpso-plan: internal error\n");
+  }
+  return 1;  // not the user's input: neither 2 nor 3
+}

@@ -1,0 +1,135 @@
+// One planning run on a grid of compile-time capacity, and the choice of the
+// smallest compiled capacity that holds a scenario.
+//
+// The grids, the reachability scratch grid and the planner live in static
+// storage, one set per capacity: the Moving AI A1 map alone is 11 MB of bits,
+// far beyond any stack, and a fixed set of sizes is what a target would have.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+#include "mpso/mpso.hpp"
+#include "mpso_host/result.hpp"
+#include "mpso_host/scenario.hpp"
+
+namespace mpso_host {
+
+// Planner capacity of the front end; --particles/--waypoints above it are bad input.
+constexpr int kMaxParticles = 32;
+constexpr int kMaxWaypoints = 32;
+
+struct RunRequest {
+  const Scenario* scenario;
+  mpso::Params params;
+  std::uint32_t seed;
+  int clearance;
+};
+
+struct RunOutcome {
+  mpso::Status status = mpso::Status::kNotStarted;
+  PlanResult result;
+  double plan_ms = 0.0;   // planner start + search
+  double reach_ms = 0.0;  // reachability proof
+  std::string capacity;   // "25x25x25", ...
+};
+
+template <int NX, int NY, int NZ>
+struct Workspace {
+  using Grid = mpso::OccupancyGrid<NX, NY, NZ>;
+  Grid grid;
+  Grid reached;
+  mpso::Planner<Grid, kMaxParticles, kMaxWaypoints> planner;
+};
+
+template <int NX, int NY, int NZ>
+Workspace<NX, NY, NZ>& workspace() {
+  static Workspace<NX, NY, NZ> ws;  // static storage: never on the stack
+  return ws;
+}
+
+inline double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+template <int NX, int NY, int NZ>
+RunOutcome run_on(const RunRequest& req) {
+  RunOutcome out;
+  out.capacity = std::to_string(NX) + "x" + std::to_string(NY) + "x" + std::to_string(NZ);
+  out.result.seed = req.seed;
+  auto& ws = workspace<NX, NY, NZ>();
+  const Scenario& s = *req.scenario;
+  out.status = fill_grid(s, ws.grid);
+  if (out.status != mpso::Status::kOk) return out;
+  if (req.clearance > 0) {
+    out.status = ws.grid.inflate(req.clearance);
+    if (out.status != mpso::Status::kOk) return out;
+  }
+  // The planner would report these too; checking first keeps the proof below
+  // from running on an input that is wrong anyway.
+  if (s.start == s.goal) {
+    out.status = mpso::Status::kStartEqualsGoal;
+    return out;
+  }
+  auto t0 = std::chrono::steady_clock::now();
+  out.status = mpso::check_reachable(ws.grid, s.start, s.goal, ws.reached);
+  out.reach_ms = ms_since(t0);
+  if (out.status != mpso::Status::kOk) return out;
+
+  t0 = std::chrono::steady_clock::now();
+  auto& planner = ws.planner;
+  out.status = planner.start(ws.grid, s.start, s.goal, req.params, req.seed);
+  if (out.status != mpso::Status::kOk) return out;
+  // One evaluation per step: the same search as plan() (the budget only cuts
+  // the work into pieces), sampled after every iteration for the plot.
+  std::uint32_t last_iteration = 0;
+  bool have_initial = false;
+  mpso::Status st = mpso::Status::kRunning;
+  while (st == mpso::Status::kRunning) {
+    st = planner.step(1U);
+    const mpso::Progress p = planner.progress();
+    if (!have_initial && p.evaluations >= req.params.particles) {
+      out.result.convergence.push_back({0U, p.best.blocked_cells, p.best.length});
+      have_initial = true;
+    }
+    if (p.iteration != last_iteration) {
+      last_iteration = p.iteration;
+      out.result.convergence.push_back({p.iteration, p.best.blocked_cells, p.best.length});
+    }
+  }
+  out.plan_ms = ms_since(t0);
+  out.status = st;
+  const mpso::Progress p = planner.progress();
+  out.result.iterations = p.iteration;
+  out.result.evaluations = p.evaluations;
+  if (st == mpso::Status::kOk) {
+    out.result.length = p.best.length;
+    for (int i = 0; i < planner.best_point_count(); ++i) {
+      const mpso::Vec3 q = planner.best_point(i);
+      out.result.waypoints.push_back({q.x(), q.y(), q.z()});
+    }
+  }
+  return out;
+}
+
+// The compiled capacities, smallest first; the last is the Moving AI A1 map.
+struct Capacity {
+  int x, y, z;
+};
+constexpr Capacity kCapacities[] = {{25, 25, 25}, {64, 64, 64}, {128, 128, 128}, {256, 256, 256}, {896, 390, 255}};
+
+// Runs on the smallest capacity (by cell count; the list is in that order)
+// that holds the scenario. False when none does.
+inline bool run_smallest(const RunRequest& req, RunOutcome& out) {
+  const Scenario& s = *req.scenario;
+  if (fits(s, 25, 25, 25)) out = run_on<25, 25, 25>(req);
+  else if (fits(s, 64, 64, 64)) out = run_on<64, 64, 64>(req);
+  else if (fits(s, 128, 128, 128)) out = run_on<128, 128, 128>(req);
+  else if (fits(s, 256, 256, 256)) out = run_on<256, 256, 256>(req);
+  else if (fits(s, 896, 390, 255)) out = run_on<896, 390, 255>(req);
+  else return false;
+  return true;
+}
+
+}  // namespace mpso_host

@@ -1,0 +1,131 @@
+// Reading scenarios from disk: the JSON format, and the Moving AI 3D voxel
+// benchmark (.3dmap: "voxel X Y Z" then one "x y z" line per blocked voxel;
+// .3dscen: "version 1", the map name, then "sx sy sz gx gy gz optimal ratio").
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "mpso_host/scenario.hpp"
+
+namespace mpso_host {
+namespace {
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+std::string read_text(const std::string& path, std::string& out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "cannot open " + path;
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) return "cannot read " + path;
+  out = ss.str();
+  return {};
+}
+
+std::string base_name(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+// Whole line must be exactly `count` integers.
+bool parse_ints(const std::string& line, long long* v, int count) {
+  std::istringstream ls(line);
+  for (int i = 0; i < count; ++i) {
+    if (!(ls >> v[i])) return false;
+  }
+  std::string rest;
+  return !(ls >> rest);
+}
+
+std::string load_3dmap(const std::string& path, Scenario& out) {
+  std::ifstream in(path);
+  if (!in) return "cannot open " + path;
+  std::string line;
+  if (!std::getline(in, line)) return path + ": empty file";
+  std::istringstream hs(line);
+  std::string tag;
+  long long ext[3] = {0, 0, 0};
+  if (!(hs >> tag >> ext[0] >> ext[1] >> ext[2]) || tag != "voxel") {
+    return path + ":1: expected the header \"voxel X Y Z\"";
+  }
+  Scenario s;
+  for (int a = 0; a < 3; ++a) {
+    if (ext[a] < 1 || ext[a] > kMaxScenarioExtent) return path + ":1: map extent out of range";
+    s.extent[a] = static_cast<int>(ext[a]);
+  }
+  s.name = base_name(path);
+  long long lineno = 1;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    long long v[3];
+    if (!parse_ints(line, v, 3)) return path + ":" + std::to_string(lineno) + ": expected \"x y z\"";
+    for (int a = 0; a < 3; ++a) {
+      if (v[a] < 0 || v[a] >= ext[a]) return path + ":" + std::to_string(lineno) + ": voxel outside the map";
+    }
+    s.cells.push_back(mpso::Cell{static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2])});
+  }
+  out = std::move(s);
+  return {};
+}
+
+}  // namespace
+
+std::string load_scenario_file(const std::string& path, Scenario& out) {
+  try {
+    if (ends_with(path, ".3dmap")) return load_3dmap(path, out);
+    std::string text;
+    const std::string e = read_text(path, text);
+    if (!e.empty()) return e;
+    const std::string pe = parse_scenario_json(text, out);
+    return pe.empty() ? pe : path + ": " + pe;
+  } catch (const std::exception& ex) {
+    return path + ": cannot be read: " + ex.what();
+  }
+}
+
+std::string load_movingai(const std::string& map_path, const std::string& scen_path, int index, Scenario& out,
+                          double* optimal_length) {
+  try {
+    if (index < 0) return "scenario index must be 0 or more";
+    Scenario s;
+    std::string e = load_3dmap(map_path, s);
+    if (!e.empty()) return e;
+    std::ifstream in(scen_path);
+    if (!in) return "cannot open " + scen_path;
+    std::string line;
+    if (!std::getline(in, line) || line.rfind("version", 0) != 0) return scen_path + ":1: expected \"version 1\"";
+    if (!std::getline(in, line)) return scen_path + ":2: expected the map name";
+    long long row = -1;
+    while (std::getline(in, line)) {
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      if (++row < index) continue;
+      std::istringstream ls(line);
+      long long v[6];
+      double optimal = 0.0, ratio = 0.0;
+      for (long long& x : v) {
+        if (!(ls >> x)) return scen_path + ": row " + std::to_string(index) + ": expected 6 integers";
+      }
+      if (!(ls >> optimal >> ratio)) return scen_path + ": row " + std::to_string(index) + ": expected 8 fields";
+      for (int a = 0; a < 6; ++a) {
+        if (v[a] < 0 || v[a] >= s.extent[a % 3]) {
+          return scen_path + ": row " + std::to_string(index) + ": start or goal outside the map";
+        }
+      }
+      s.start = mpso::Cell{static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2])};
+      s.goal = mpso::Cell{static_cast<int>(v[3]), static_cast<int>(v[4]), static_cast<int>(v[5])};
+      s.name += "#" + std::to_string(index);
+      if (optimal_length != nullptr) *optimal_length = optimal;
+      out = std::move(s);
+      return {};
+    }
+    return scen_path + ": has no row " + std::to_string(index) + " (rows: " + std::to_string(row + 1) + ")";
+  } catch (const std::exception& ex) {
+    return "Moving AI scenario cannot be read: " + std::string(ex.what());
+  }
+}
+
+}  // namespace mpso_host
