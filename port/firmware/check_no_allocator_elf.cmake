@@ -1,0 +1,18 @@
+# Fails when a linked image (-DELF=...) defines or references an allocator:
+# malloc/free and friends, newlib's reentrant forms, _sbrk, operator new/delete.
+execute_process(COMMAND ${NM} ${ELF} OUTPUT_VARIABLE syms RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "nm failed on ${ELF}")
+endif()
+set(forbidden "malloc|free|calloc|realloc|memalign|posix_memalign|aligned_alloc|_sbrk|sbrk|_sbrk_r|_malloc_r|_free_r|_calloc_r|_realloc_r|__malloc_lock|_Znw[jm].*|_Zna[jm].*|_ZdlPv.*|_ZdaPv.*|__cxa_allocate_exception")
+string(REPLACE "\n" ";" lines "${syms}")
+set(bad "")
+foreach(line IN LISTS lines)
+  if(line MATCHES "^([0-9a-fA-F]+ +)?[A-Za-z] +(${forbidden})$")
+    string(APPEND bad "  ${line}\n")
+  endif()
+endforeach()
+if(bad)
+  message(FATAL_ERROR "${ELF} contains allocator symbols:\n${bad}")
+endif()
+message(STATUS "${ELF}: no allocator symbol (malloc, free, _sbrk, operator new/delete)")
