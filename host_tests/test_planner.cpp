@@ -239,3 +239,31 @@ TEST_CASE("a sealed goal ends in no path, never in a blocked path reported valid
   CHECK(g_planner.progress().stop_reason == mpso::StopReason::kIterationLimit);
   CHECK(mpso::check_reachable(g_grid, s, d, g_scratch) == mpso::Status::kUnreachable);
 }
+
+TEST_CASE("with guide scratch: walls with small windows are crossed, a sealed goal is proven unreachable") {
+  static Planner::Scratch scratch;
+  const mpso::Cell s{2, 2, 2}, d{22, 22, 22};
+  const mpso::Params p = mpso::tuned_preset();
+  for (std::uint32_t world = 1; world <= 5; ++world) {
+    // Three walls across x, each with one 2x2 window at a random place.
+    REQUIRE(g_grid.reset(25, 25, 25) == mpso::Status::kOk);
+    mpso::Xorshift32 rng(world);
+    for (int x : {6, 12, 18}) {
+      g_grid.fill_box({{x, 0, 0}, {x, 24, 24}});
+      const int wy = 1 + static_cast<int>(rng.below(21U)), wz = 1 + static_cast<int>(rng.below(21U));
+      g_grid.fill_box({{x, wy, wz}, {x, wy + 1, wz + 1}}, false);
+    }
+    CAPTURE(world);
+    // The swarm alone seldom finds the windows; with the guide route it must.
+    REQUIRE(g_planner.plan(g_grid, s, d, p, 1U, &scratch) == mpso::Status::kOk);
+    const Checked c = check_path(g_grid, g_planner, s, d);
+    CAPTURE(c.why);
+    REQUIRE(c.valid);
+  }
+  REQUIRE(g_grid.reset(25, 25, 25) == mpso::Status::kOk);
+  g_grid.fill_box({{18, 18, 18}, {24, 24, 24}});
+  g_grid.set(21, 21, 21, false);
+  CHECK(g_planner.plan(g_grid, s, {21, 21, 21}, p, 1U, &scratch) == mpso::Status::kUnreachable);
+  CHECK(g_planner.progress().stop_reason == mpso::StopReason::kProvenUnreachable);
+  CHECK_FALSE(g_planner.best_cost().feasible());
+}

@@ -22,6 +22,7 @@ struct Params {
   bool straight_line_particle;      // seed particle 0 on the straight line S-D
   bool refine_gbest;                // string-pull gbest once per iteration (local search)
   std::uint32_t max_evaluations;    // hard cap on fitness evaluations, 0 = none beyond the iteration cap
+  std::uint16_t guide_after;        // iterations without a free path before a guide route is sought (0 = never)
 };
 
 // Limits enforced by Planner::start; they keep every loop's bound small and visible.
@@ -51,15 +52,19 @@ constexpr Params paper_preset() {
       false,   // straight_line_particle
       false,   // refine_gbest
       0,       // max_evaluations
+      0,       // guide_after
   };
 }
 
 // The project's default: the paper's algorithm plus a straight-line seed
-// particle and string-pulling of gbest, which give shorter paths sooner.
+// particle, local refinement of gbest (string-pulling and pattern moves),
+// and, when the swarm has no free path after a few iterations and the caller
+// gave scratch memory, a guide route (guide_path.hpp) to restart from.
 constexpr Params tuned_preset() {
   Params p = paper_preset();
   p.straight_line_particle = true;
   p.refine_gbest = true;
+  p.guide_after = 5;
   return p;
 }
 

@@ -14,6 +14,7 @@
 #include <cstdint>
 
 #include "mpso/cell.hpp"
+#include "mpso/guide_path.hpp"
 #include "mpso/lattice.hpp"
 #include "mpso/params.hpp"
 #include "mpso/path_cost.hpp"
@@ -25,7 +26,7 @@
 namespace mpso {
 
 // Why a finished search stopped.
-enum class StopReason : std::uint8_t { kNone, kConverged, kIterationLimit, kEvaluationLimit };
+enum class StopReason : std::uint8_t { kNone, kConverged, kIterationLimit, kEvaluationLimit, kProvenUnreachable };
 
 struct Progress {
   Status status;              // kRunning while the search goes on
@@ -42,22 +43,32 @@ class Planner {
 
  public:
   using Waypoints = Eigen::Matrix<float, 3, MaxWaypoints>;
+  using Scratch = GuideScratch<Grid>;
   static constexpr int kMaxParticles = MaxParticles;
   static constexpr int kMaxWaypoints = MaxWaypoints;
   static constexpr int kMaxPathPoints = MaxWaypoints + 2;
 
   // Validates everything and sets up the swarm; no evaluation happens yet.
   // On failure the planner is left not started and the status says why.
+  // `scratch` (optional, may be null) lets the search fall back to a guide
+  // route when the swarm finds no free path (Params::guide_after); it must
+  // stay valid until the search ends.
   Status start(const Grid& grid, const Cell& start_cell, const Cell& goal_cell, const Params& params,
-               std::uint32_t seed) {
+               std::uint32_t seed, Scratch* scratch = nullptr) {
     phase_ = Phase::kIdle;
     const Status s = validate(grid, start_cell, goal_cell, params);
     if (s != Status::kOk) return s;
     grid_ = &grid;
     params_ = params;
     rng_ = Xorshift32(seed);
+    scratch_ = scratch;
+    start_cell_ = start_cell;
+    goal_cell_ = goal_cell;
     start_ = cell_centre(start_cell);
     goal_ = cell_centre(goal_cell);
+    guide_tried_ = false;
+    proven_unreachable_ = false;
+    for (int i = 0; i < MaxWaypoints; ++i) step_[i] = 1.0F;
     const Cell e = grid.extent();
     upper_ = Vec3(static_cast<float>(e.x - 1), static_cast<float>(e.y - 1), static_cast<float>(e.z - 1));
     iteration_ = 0;
@@ -94,6 +105,9 @@ class Planner {
           refine_waypoint(cursor_);
           if (++cursor_ == params_.waypoints) finish_iteration_work(true);
           break;
+        case Phase::kGuide:
+          if (!wave_.grow(start_cell_)) finish_guide();
+          break;
         case Phase::kIdle:
         case Phase::kDone:
           break;
@@ -107,8 +121,8 @@ class Planner {
 
   // start() and step() to the end in one call.
   Status plan(const Grid& grid, const Cell& start_cell, const Cell& goal_cell, const Params& params,
-              std::uint32_t seed) {
-    const Status s = start(grid, start_cell, goal_cell, params, seed);
+              std::uint32_t seed, Scratch* scratch = nullptr) {
+    const Status s = start(grid, start_cell, goal_cell, params, seed, scratch);
     if (s != Status::kOk) return s;
     // Each step call is bounded; the search itself ends by its iteration cap.
     Status r = Status::kRunning;
@@ -119,7 +133,8 @@ class Planner {
   Status status() const {
     if (phase_ == Phase::kIdle) return Status::kNotStarted;
     if (phase_ != Phase::kDone) return Status::kRunning;
-    return gbest_cost_.feasible() ? Status::kOk : Status::kNoPathFound;
+    if (gbest_cost_.feasible()) return Status::kOk;
+    return proven_unreachable_ ? Status::kUnreachable : Status::kNoPathFound;
   }
 
   Progress progress() const { return Progress{status(), iteration_, evaluations_, gbest_cost_, stop_reason_}; }
@@ -137,7 +152,7 @@ class Planner {
   const Params& params() const { return params_; }
 
  private:
-  enum class Phase : std::uint8_t { kIdle, kInit, kSwarm, kRefine, kDone };
+  enum class Phase : std::uint8_t { kIdle, kInit, kSwarm, kRefine, kGuide, kDone };
 
   bool has_gbest() const { return gbest_cost_.blocked_cells != UINT32_MAX; }
 
@@ -217,35 +232,114 @@ class Planner {
     }
   }
 
-  // Local search on gbest: pull waypoint i towards the midpoint of its
-  // neighbours (the shortest place for it), halving the pull until the move
-  // is no worse for collisions and shorter.
+  // Local search on gbest, one waypoint per call: first pull the waypoint
+  // towards the midpoint of its neighbours (the shortest place for it),
+  // halving the pull until it is allowed; failing that, a pattern move of
+  // +-step along each axis, whose step grows on success and halves on
+  // failure, which lets waypoints settle onto obstacle corners.
   void refine_waypoint(int i) {
+    // One refinement call counts as one evaluation: at most kHalvings + 6
+    // pairs of segment tests and one re-summed path.
+    ++evaluations_;
     const Vec3 prev = i == 0 ? start_ : Vec3(gbest_.col(i - 1));
     const Vec3 next = i == params_.waypoints - 1 ? goal_ : Vec3(gbest_.col(i + 1));
     const Vec3 here = gbest_.col(i);
-    // A refinement trial counts as one evaluation: at most kHalvings pairs of
-    // short segments, and one re-summed path when a move is accepted.
-    ++evaluations_;
     const PathCost before = local_cost(prev, here, next);
     Vec3 target = 0.5F * (prev + next);
     constexpr int kHalvings = 4;
     for (int h = 0; h < kHalvings; ++h) {
       Vec3 candidate = target;
       snap(candidate);
-      const PathCost after = local_cost(prev, candidate, next);
-      if (after < before) {
-        Waypoints trial = gbest_;
-        trial.col(i) = candidate;
-        const PathCost total = evaluate(trial);
-        if (total < gbest_cost_) {
-          gbest_ = trial;
-          gbest_cost_ = total;
-        }
+      if (local_cost(prev, candidate, next) < before) {
+        accept_refinement(i, candidate);
         return;
       }
       target = 0.5F * (target + here);
     }
+    const float step = step_[i];
+    for (int a = 0; a < 3; ++a) {
+      for (int sign = -1; sign <= 1; sign += 2) {
+        Vec3 candidate = here;
+        candidate(a) = candidate(a) + static_cast<float>(sign) * step;
+        clamp_to_grid(candidate);
+        snap(candidate);
+        if (local_cost(prev, candidate, next) < before) {
+          accept_refinement(i, candidate);
+          step_[i] = step < kMaxPatternStep ? 2.0F * step : kMaxPatternStep;
+          return;
+        }
+      }
+    }
+    step_[i] = step > kLatticeStep ? 0.5F * step : kLatticeStep;
+  }
+
+  void accept_refinement(int i, const Vec3& p) {
+    Waypoints trial = gbest_;
+    trial.col(i) = p;
+    const PathCost total = evaluate(trial);
+    if (total < gbest_cost_) {
+      gbest_ = trial;
+      gbest_cost_ = total;
+    }
+  }
+
+  // The guide wave has ended: seed gbest with its route, or stop when it
+  // proved that no route exists.
+  void finish_guide() {
+    phase_ = Phase::kSwarm;
+    cursor_ = 0;
+    if (!wave_.reached_start()) {
+      proven_unreachable_ = true;
+      finish(StopReason::kProvenUnreachable);
+      return;
+    }
+    Vec3 turns[static_cast<std::size_t>(MaxWaypoints)];
+    const int m = wave_.turning_points(start_cell_, goal_cell_, turns, params_.waypoints);
+    if (m < 0) return;  // more turns than the particle has waypoints: the swarm goes on alone
+    Waypoints guide;
+    spread_along(turns, m, guide);
+    ++evaluations_;
+    offer_gbest(guide, evaluate(guide));
+    // Restart the swarm around the route.
+    for (int k = 0; k < params_.particles; ++k) {
+      for (int i = 0; i < params_.waypoints; ++i)
+        for (int a = 0; a < 3; ++a) x_[k](a, i) = guide(a, i) + rng_.uniform(-1.0F, 1.0F);
+      settle(x_[k]);
+    }
+  }
+
+  // Fills the particle's n waypoints from m turning points: the longest
+  // segment is split at its midpoint (exact on the lattice, so the halves
+  // of a free segment stay free) until there are n.
+  void spread_along(const Vec3* turns, int m, Waypoints& out) const {
+    Vec3 pts[static_cast<std::size_t>(MaxWaypoints) + 2U];
+    int count = 0;
+    pts[count++] = start_;
+    for (int i = 0; i < m; ++i) pts[count++] = turns[i];
+    pts[count++] = goal_;
+    while (count < params_.waypoints + 2) {
+      int longest = 0;
+      float best = -1.0F;
+      for (int j = 0; j + 1 < count; ++j) {
+        const float len = segment_length(pts[j], pts[j + 1]);
+        if (len > best && exact_midpoint(pts[j], pts[j + 1])) {
+          best = len;
+          longest = j;
+        }
+      }
+      // With no exact midpoint left, a repeated point (a zero-length segment) is still free.
+      const Vec3 mid = best >= 0.0F ? Vec3(0.5F * (pts[longest] + pts[longest + 1])) : pts[longest];
+      for (int j = count; j > longest + 1; --j) pts[j] = pts[j - 1];
+      pts[longest + 1] = mid;
+      ++count;
+    }
+    for (int i = 0; i < params_.waypoints; ++i) out.col(i) = pts[i + 1];
+  }
+
+  static bool exact_midpoint(const Vec3& a, const Vec3& b) {
+    LatticePoint la{}, lb{};
+    if (!to_lattice(a, la) || !to_lattice(b, lb)) return false;
+    return ((la.x + lb.x) % 2 == 0) && ((la.y + lb.y) % 2 == 0) && ((la.z + lb.z) % 2 == 0);
   }
 
   void finish_iteration_work(bool count_iteration) {
@@ -253,8 +347,14 @@ class Planner {
     phase_ = Phase::kSwarm;
     if (count_iteration) ++iteration_;
     if (!gbest_cost_.feasible()) {
-      stall_reference_ = gbest_cost_.length;
+      stall_reference_ = -1.0F;  // the error factor only measures progress of free paths
       stall_since_ = iteration_;
+      if (scratch_ != nullptr && params_.guide_after != 0U && !guide_tried_ && iteration_ >= params_.guide_after) {
+        guide_tried_ = true;
+        wave_.begin(*grid_, goal_cell_, *scratch_);
+        phase_ = Phase::kGuide;
+        return;
+      }
     } else if (!count_iteration || gbest_cost_.length < stall_reference_ * (1.0F - params_.error_factor) ||
                stall_reference_ < 0.0F) {
       stall_reference_ = gbest_cost_.length;
@@ -294,11 +394,15 @@ class Planner {
     return r.x() * dir.x() + r.y() * dir.y() + r.z() * dir.z();
   }
 
+  void clamp_to_grid(Vec3& p) const {
+    for (int a = 0; a < 3; ++a) p(a) = p(a) < 0.0F ? 0.0F : (p(a) > upper_(a) ? upper_(a) : p(a));
+  }
+
   // Clamp into the grid, round onto the lattice, repair waypoints in obstacles.
   void settle(Waypoints& x) const {
     for (int i = 0; i < params_.waypoints; ++i) {
       Vec3 p = x.col(i);
-      for (int a = 0; a < 3; ++a) p(a) = p(a) < 0.0F ? 0.0F : (p(a) > upper_(a) ? upper_(a) : p(a));
+      clamp_to_grid(p);
       snap(p);
       if (params_.repair_radius > 0U && !point_free(*grid_, p)) repair(p);
       x.col(i) = p;
@@ -374,7 +478,15 @@ class Planner {
     }
   }
 
+  static constexpr float kMaxPatternStep = 4.0F;  // cells
+
   const Grid* grid_ = nullptr;
+  Scratch* scratch_ = nullptr;
+  GuideWave<Grid> wave_{};
+  Cell start_cell_{0, 0, 0};
+  Cell goal_cell_{0, 0, 0};
+  bool guide_tried_ = false;
+  bool proven_unreachable_ = false;
   Params params_{};
   Xorshift32 rng_{};
   Vec3 start_{Vec3::Zero()};
@@ -387,6 +499,7 @@ class Planner {
   PathCost cost_[static_cast<std::size_t>(MaxParticles)];
   PathCost pbest_cost_[static_cast<std::size_t>(MaxParticles)];
   bool improved_[static_cast<std::size_t>(MaxParticles)];    // last move improved pbest: adaptive inertia keeps momentum
+  float step_[static_cast<std::size_t>(MaxWaypoints)];  // pattern-move step per gbest waypoint, cells
   Waypoints gbest_{Waypoints::Zero()};
   PathCost gbest_cost_{UINT32_MAX, 0.0F};
 
