@@ -1,0 +1,148 @@
+// The strict scenario reader: what it accepts, and that every kind of bad
+// input gets one message naming the problem (and leaves the output alone).
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "mpso/occupancy_grid.hpp"
+#include "mpso_host/scenario.hpp"
+
+namespace {
+
+const char* kGood = R"({ "name": "t", "grid": [25, 20, 15], "start": [2, 2, 2], "goal": [20, 18, 12],
+  "obstacles": [ {"min": [10, 10, 0], "max": [14, 14, 10]} ], "cells": [ [3, 4, 5], [0, 0, 0] ] })";
+
+// Parses `text` and returns the error (empty on success).
+std::string error_of(const std::string& text) {
+  mpso_host::Scenario s;
+  return mpso_host::parse_scenario_json(text, s);
+}
+
+bool mentions(const std::string& message, const std::string& word) { return message.find(word) != std::string::npos; }
+
+}  // namespace
+
+TEST_CASE("a well-formed scenario is read completely") {
+  mpso_host::Scenario s;
+  REQUIRE(mpso_host::parse_scenario_json(kGood, s) == "");
+  CHECK(s.name == "t");
+  CHECK(s.extent[0] == 25);
+  CHECK(s.extent[1] == 20);
+  CHECK(s.extent[2] == 15);
+  CHECK(s.start == mpso::Cell{2, 2, 2});
+  CHECK(s.goal == mpso::Cell{20, 18, 12});
+  REQUIRE(s.boxes.size() == 1);
+  CHECK(s.boxes[0].min == mpso::Cell{10, 10, 0});
+  CHECK(s.boxes[0].max == mpso::Cell{14, 14, 10});
+  REQUIRE(s.cells.size() == 2);
+  CHECK(s.cells[0] == mpso::Cell{3, 4, 5});
+}
+
+TEST_CASE("cells are optional and obstacles may be empty") {
+  mpso_host::Scenario s;
+  CHECK(mpso_host::parse_scenario_json(
+            R"({"name": "e", "grid": [5, 5, 5], "start": [0, 0, 0], "goal": [4, 4, 4], "obstacles": []})", s) == "");
+  CHECK(s.boxes.empty());
+  CHECK(s.cells.empty());
+}
+
+TEST_CASE("scenario_to_json reads back to the same scenario") {
+  mpso_host::Scenario a, b;
+  REQUIRE(mpso_host::parse_scenario_json(kGood, a) == "");
+  REQUIRE(mpso_host::parse_scenario_json(mpso_host::scenario_to_json(a), b) == "");
+  CHECK(b.name == a.name);
+  CHECK(b.start == a.start);
+  CHECK(b.goal == a.goal);
+  REQUIRE(b.boxes.size() == a.boxes.size());
+  CHECK(b.boxes[0].max == a.boxes[0].max);
+  REQUIRE(b.cells.size() == a.cells.size());
+  CHECK(b.cells[1] == a.cells[1]);
+}
+
+TEST_CASE("malformed JSON is reported with its position") {
+  const std::string e = error_of(R"({"name": "t", "grid": [25, 25, 25],)");
+  CHECK(mentions(e, "malformed JSON"));
+  CHECK(mentions(e, "line 1"));
+  CHECK(mentions(error_of(""), "malformed JSON"));
+  CHECK(mentions(error_of("[1, 2, 3]"), "object"));
+}
+
+TEST_CASE("unknown, missing and duplicate keys are errors naming the key") {
+  const std::string head = R"({"name": "t", "grid": [9, 9, 9], "start": [1, 1, 1], "goal": [7, 7, 7], "obstacles": [])";
+  CHECK(mentions(error_of(head + R"(, "obstacle": []})"), "unknown key \"obstacle\""));
+  CHECK(mentions(error_of(R"({"name": "t", "grid": [9, 9, 9], "start": [1, 1, 1], "obstacles": []})"),
+                 "missing key \"goal\""));
+  CHECK(mentions(error_of(head + R"(, "name": "u"})"), "duplicate key \"name\""));
+  const std::string extra_in_box =
+      R"({"name": "t", "grid": [9, 9, 9], "start": [1, 1, 1], "goal": [7, 7, 7],
+          "obstacles": [{"min": [2, 2, 2], "max": [3, 3, 3], "colour": "red"}]})";
+  CHECK(mentions(error_of(extra_in_box), "obstacles[0]: unknown key \"colour\""));
+}
+
+TEST_CASE("wrong types are errors naming the field") {
+  const auto with_start = [](const std::string& start) {
+    return error_of(R"({"name": "t", "grid": [9, 9, 9], "start": )" + start +
+                    R"(, "goal": [7, 7, 7], "obstacles": []})");
+  };
+  CHECK(mentions(with_start("[1, 1, 1.5]"), "start[2]: expected an integer"));
+  CHECK(mentions(with_start("[1, 1, 1.0]"), "start[2]: expected an integer"));
+  CHECK(mentions(with_start("[1, 1]"), "start: expected an array of 3"));
+  CHECK(mentions(with_start("\"1,1,1\""), "start: expected an array of 3"));
+  CHECK(mentions(with_start("[1, true, 1]"), "start[1]: expected an integer"));
+  CHECK(mentions(error_of(R"({"name": 7, "grid": [9, 9, 9], "start": [1, 1, 1], "goal": [7, 7, 7], "obstacles": []})"),
+                 "name: expected a string"));
+  CHECK(mentions(error_of(R"({"name": "t", "grid": [9, 9, 9], "start": [1, 1, 1], "goal": [7, 7, 7], "obstacles": {}})"),
+                 "obstacles: expected an array"));
+}
+
+TEST_CASE("extents must be positive and bounded") {
+  const auto with_grid = [](const std::string& grid) {
+    return error_of(R"({"name": "t", "grid": )" + grid + R"(, "start": [0, 0, 0], "goal": [1, 0, 0], "obstacles": []})");
+  };
+  CHECK(mentions(with_grid("[9, 0, 9]"), "grid[1]"));
+  CHECK(mentions(with_grid("[-4, 9, 9]"), "grid[0]"));
+  CHECK(mentions(with_grid("[9, 9, 100000]"), "grid[2]"));
+  CHECK(mentions(with_grid("[9, 9, 18446744073709551615]"), "grid[2]"));
+  CHECK(mentions(with_grid("[9, 9]"), "grid"));
+}
+
+TEST_CASE("start, goal, boxes and cells must lie inside the grid") {
+  const std::string pre = R"({"name": "t", "grid": [9, 9, 9], )";
+  CHECK(mentions(error_of(pre + R"("start": [9, 1, 1], "goal": [7, 7, 7], "obstacles": []})"), "start [9, 1, 1] is outside"));
+  CHECK(mentions(error_of(pre + R"("start": [1, 1, 1], "goal": [7, -1, 7], "obstacles": []})"), "goal [7, -1, 7] is outside"));
+  CHECK(mentions(error_of(pre + R"("start": [1, 1, 1], "goal": [7, 7, 7], "obstacles": [{"min": [0, 0, 0], "max": [9, 2, 2]}]})"),
+                 "obstacles[0]: box"));
+  CHECK(mentions(error_of(pre + R"("start": [1, 1, 1], "goal": [7, 7, 7], "obstacles": [{"min": [3, 0, 0], "max": [2, 2, 2]}]})"),
+                 "is above max"));
+  CHECK(mentions(error_of(pre + R"("start": [1, 1, 1], "goal": [7, 7, 7], "obstacles": [], "cells": [[1, 2, 9]]})"),
+                 "cells[0] [1, 2, 9] is outside"));
+}
+
+TEST_CASE("a failed parse leaves the output untouched") {
+  mpso_host::Scenario s;
+  REQUIRE(mpso_host::parse_scenario_json(kGood, s) == "");
+  CHECK(mpso_host::parse_scenario_json("{", s) != "");
+  CHECK(s.name == "t");
+  CHECK(s.cells.size() == 2);
+}
+
+TEST_CASE("fill_grid marks boxes and cells and refuses a grid that is too small") {
+  mpso_host::Scenario s;
+  REQUIRE(mpso_host::parse_scenario_json(kGood, s) == "");
+  static mpso::OccupancyGrid<25, 25, 25> grid;
+  REQUIRE(mpso_host::fill_grid(s, grid) == mpso::Status::kOk);
+  CHECK(grid.extent() == mpso::Cell{25, 20, 15});
+  CHECK(grid.blocked(10, 10, 0));
+  CHECK(grid.blocked(14, 14, 10));
+  CHECK_FALSE(grid.blocked(14, 14, 11));
+  CHECK(grid.blocked(3, 4, 5));
+  CHECK(grid.occupied_count() == 5U * 5U * 11U + 2U);
+  static mpso::OccupancyGrid<16, 16, 16> small;
+  CHECK(mpso_host::fill_grid(s, small) == mpso::Status::kInvalidExtent);
+}
+
+TEST_CASE("files: missing files and Moving AI maps without scenarios") {
+  mpso_host::Scenario s;
+  CHECK(mentions(mpso_host::load_scenario_file("/nonexistent/x.json", s), "cannot open"));
+  CHECK(mentions(mpso_host::load_movingai("/nonexistent/a.3dmap", "/nonexistent/a.3dscen", 0, s, nullptr), "cannot open"));
+}

@@ -1,0 +1,168 @@
+// validate_result SCENARIO.json RESULT.json [--seed S]
+//
+// Independent check of one mpso-plan --json result. It reads the scenario with
+// its own few lines of JSON handling and its own occupancy array (no
+// mpso_host parser, no core grid, no core segment test) and judges every
+// segment with host_tests/support/path_validator.hpp (exact rationals).
+// Exit 0 when the path is valid, 1 with a reason otherwise.
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "support/path_validator.hpp"
+
+namespace {
+
+using nlohmann::json;
+
+struct World {
+  int extent[3] = {0, 0, 0};
+  int start[3] = {0, 0, 0};
+  int goal[3] = {0, 0, 0};
+  std::vector<char> occupied;
+  bool blocked(int x, int y, int z) const {
+    return occupied[(static_cast<std::size_t>(z) * static_cast<std::size_t>(extent[1]) + static_cast<std::size_t>(y)) *
+                        static_cast<std::size_t>(extent[0]) +
+                    static_cast<std::size_t>(x)] != 0;
+  }
+};
+
+[[noreturn]] void fail(const std::string& why);
+
+// The number as written, rounded once to float (strtof), not via a double.
+float as_float(const json& v) {
+  const std::string text = v.dump();
+  char* end = nullptr;
+  const float f = std::strtof(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0' || !std::isfinite(f)) fail("number " + text + " is not a finite float");
+  return f;
+}
+
+[[noreturn]] void fail(const std::string& why) {
+  std::fprintf(stderr, "validate_result: INVALID: %s\n", why.c_str());
+  std::exit(1);
+}
+
+json read_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) fail("cannot open " + path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  try {
+    return json::parse(ss.str());
+  } catch (const std::exception& e) {
+    fail(path + ": not JSON: " + e.what());
+  }
+}
+
+void triple(const json& j, int out[3]) {
+  for (std::size_t i = 0; i < 3; ++i) out[i] = j.at(i).get<int>();
+}
+
+World load_world(const std::string& path) {
+  const json j = read_json(path);
+  World w;
+  triple(j.at("grid"), w.extent);
+  triple(j.at("start"), w.start);
+  triple(j.at("goal"), w.goal);
+  w.occupied.assign(static_cast<std::size_t>(w.extent[0]) * static_cast<std::size_t>(w.extent[1]) *
+                        static_cast<std::size_t>(w.extent[2]),
+                    0);
+  const auto mark = [&w](int x, int y, int z) {
+    w.occupied[(static_cast<std::size_t>(z) * static_cast<std::size_t>(w.extent[1]) + static_cast<std::size_t>(y)) *
+                   static_cast<std::size_t>(w.extent[0]) +
+               static_cast<std::size_t>(x)] = 1;
+  };
+  for (const json& b : j.at("obstacles")) {
+    int lo[3], hi[3];
+    triple(b.at("min"), lo);
+    triple(b.at("max"), hi);
+    for (int z = lo[2]; z <= hi[2]; ++z)
+      for (int y = lo[1]; y <= hi[1]; ++y)
+        for (int x = lo[0]; x <= hi[0]; ++x) mark(x, y, z);
+  }
+  if (j.contains("cells")) {
+    for (const json& c : j.at("cells")) {
+      int p[3];
+      triple(c, p);
+      mark(p[0], p[1], p[2]);
+    }
+  }
+  return w;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 3 && !(argc == 5 && std::string(argv[3]) == "--seed")) {
+    std::fputs("usage: validate_result SCENARIO.json RESULT.json [--seed S]\n", stderr);
+    return 2;
+  }
+  try {
+    const World w = load_world(argv[1]);
+    const json r = read_json(argv[2]);
+    const std::set<std::string> keys = {"status", "length", "waypoints", "iterations", "evaluations", "seed"};
+    if (!r.is_object()) fail("result is not an object");
+    for (auto it = r.begin(); it != r.end(); ++it) {
+      if (keys.count(it.key()) == 0U) fail("unexpected key \"" + it.key() + "\"");
+    }
+    for (const std::string& k : keys) {
+      if (!r.contains(k)) fail("missing key \"" + k + "\"");
+    }
+    if (r["status"] != "ok") fail("status is " + r["status"].dump() + ", not \"ok\"");
+    if (!r["iterations"].is_number_unsigned() || !r["evaluations"].is_number_unsigned() ||
+        !r["seed"].is_number_unsigned()) {
+      fail("iterations, evaluations and seed must be non-negative integers");
+    }
+    if (argc == 5 && r["seed"].get<unsigned long long>() != std::stoull(argv[4])) fail("seed does not match");
+    const json& wps = r["waypoints"];
+    if (!wps.is_array() || wps.size() < 2) fail("fewer than 2 waypoints");
+    std::vector<std::array<double, 3>> pts;
+    for (const json& p : wps) {
+      if (!p.is_array() || p.size() != 3) fail("waypoint is not [x, y, z]");
+      std::array<double, 3> q{};
+      for (std::size_t a = 0; a < 3; ++a) {
+        if (!p[a].is_number()) fail("waypoint coordinate is not a number");
+        // 9 significant digits name one float; read the text as a float, as
+        // a consumer of the file would, then judge that exact value.
+        q[a] = static_cast<double>(as_float(p[a]));
+      }
+      pts.push_back(q);
+    }
+    for (std::size_t a = 0; a < 3; ++a) {
+      if (pts.front()[a] != w.start[a]) fail("first waypoint is not the start exactly");
+      if (pts.back()[a] != w.goal[a]) fail("last waypoint is not the goal exactly");
+    }
+    const auto blocked = [&w](int x, int y, int z) { return w.blocked(x, y, z); };
+    double length = 0.0;
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+      std::string why;
+      if (!mpso_test::brute_force_segment_free(blocked, w.extent, pts[i].data(), pts[i + 1].data(), &why)) {
+        fail("segment " + std::to_string(i) + " (" + wps[i].dump() + " -> " + wps[i + 1].dump() + "): " + why);
+      }
+      const double dx = pts[i + 1][0] - pts[i][0], dy = pts[i + 1][1] - pts[i][1], dz = pts[i + 1][2] - pts[i][2];
+      length += std::sqrt(dx * dx + dy * dy + dz * dz);
+    }
+    if (!r["length"].is_number()) fail("length is not a number");
+    const double reported = static_cast<double>(as_float(r["length"]));
+    // The planner sums in float: allow its rounding (a few ulps per segment), nothing more.
+    const double tolerance = 1e-6 * length * static_cast<double>(pts.size()) + 1e-5;
+    if (std::fabs(reported - length) > tolerance) {
+      fail("reported length " + r["length"].dump() + " but the waypoints measure " + std::to_string(length));
+    }
+    const double sx = w.goal[0] - w.start[0], sy = w.goal[1] - w.start[1], sz = w.goal[2] - w.start[2];
+    if (length < std::sqrt(sx * sx + sy * sy + sz * sz) - 1e-9) fail("path shorter than the straight line");
+    std::printf("valid: %zu waypoints, length %.6f\n", pts.size(), length);
+    return 0;
+  } catch (const std::exception& e) {
+    fail(std::string("malformed input: ") + e.what());
+  }
+}
