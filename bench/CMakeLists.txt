@@ -14,3 +14,38 @@ if(BUILD_TESTING)
   target_compile_definitions(mpso_bench_tests PRIVATE MPSO_MOVINGAI_DIR="${MPSO_MOVINGAI_DIR}")
   add_test(NAME bench_grid_references COMMAND mpso_bench_tests)
 endif()
+
+# The harness. OMPL is optional: without it the OMPL columns are left out.
+find_package(ompl QUIET)
+add_executable(mpso-bench src/main.cpp)
+target_link_libraries(mpso-bench PRIVATE mpso::bench_refs mpso::warnings)
+target_compile_definitions(mpso-bench PRIVATE MPSO_MOVINGAI_DIR="${MPSO_MOVINGAI_DIR}")
+if(ompl_FOUND OR OMPL_FOUND)
+  target_sources(mpso-bench PRIVATE src/ompl_runner.cpp)
+  target_include_directories(mpso-bench SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  # Only libompl itself: its Boost and ODE dependencies come with it at run time
+  # (Debian ships their .so links only with the -dev packages).
+  list(GET OMPL_LIBRARIES 0 MPSO_BENCH_OMPL_LIB)
+  target_link_libraries(mpso-bench PRIVATE ${MPSO_BENCH_OMPL_LIB})
+  target_compile_definitions(mpso-bench PRIVATE MPSO_BENCH_HAVE_OMPL=1)
+else()
+  message(STATUS "OMPL not found: mpso-bench builds without the OMPL peers")
+  target_compile_definitions(mpso-bench PRIVATE MPSO_BENCH_HAVE_OMPL=0)
+endif()
+# Generated worlds come from mpso::worldgen (built by port/host); without it the
+# harness runs the paper environments and Moving AI only.
+if(TARGET mpso::worldgen)
+  target_link_libraries(mpso-bench PRIVATE mpso::worldgen)
+  target_compile_definitions(mpso-bench PRIVATE MPSO_BENCH_HAVE_WORLDGEN=1)
+else()
+  target_compile_definitions(mpso-bench PRIVATE MPSO_BENCH_HAVE_WORLDGEN=0)
+endif()
+
+# Smoke run of the harness: a few small worlds per family. It fails when a grid
+# reference misses a path, a sealed goal gets a path or any returned path fails
+# the independent segment check. Timings are never asserted.
+if(BUILD_TESTING)
+  add_test(NAME bench_smoke
+    COMMAND mpso-bench --quick --no-progress --out ${CMAKE_CURRENT_BINARY_DIR}/smoke)
+  set_tests_properties(bench_smoke PROPERTIES TIMEOUT 120)
+endif()

@@ -173,15 +173,17 @@ GridSearchResult search(const Grid& grid, const mpso::Cell& start, const mpso::C
           if (grid.blocked(n)) continue;  // cheap pre-test: a blocked end cell always blocks the segment
           const std::uint32_t id = nodes.get(linear(grid, n), n);
           if (nodes[id].closed) continue;
-          if (!free_between(c, n)) continue;
-          double cand = gc + euclid(c, n);
+          double cand = 0.0;
           std::uint32_t parent = top.id;
+          // Theta*: a line of sight from c's parent wins outright (g(c) = g(pc) + |pc c|,
+          // so by the triangle inequality it is never longer), and then the move c-n
+          // need not be tested.
           if (theta && pc != top.id && free_between(pcell, n)) {
-            const double via = gp + euclid(pcell, n);
-            if (via <= cand) {
-              cand = via;
-              parent = pc;
-            }
+            cand = gp + euclid(pcell, n);
+            parent = pc;
+          } else {
+            if (!free_between(c, n)) continue;
+            cand = gc + euclid(c, n);
           }
           if (cand < nodes[id].g) {
             nodes[id].g = cand;

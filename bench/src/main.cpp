@@ -1,0 +1,689 @@
+// mpso-bench: runs every planner on every scenario family and writes raw CSV
+// (runs.csv, anytime.csv, memory.csv, scaling.csv) into --out; bench/report.py
+// turns them into report.md and SVG plots. bench/run.sh does both.
+//
+// Every returned path is verified here, independently of the planner that
+// produced it: it must start at S, end at D, lie on the 1/256 lattice and
+// every segment must pass mpso::segment_free on the core's own grid.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "mpso/mpso.hpp"
+#include "mpso_bench/grid_search.hpp"
+#include "mpso_bench/movingai.hpp"
+#include "mpso_bench/world.hpp"
+#if MPSO_BENCH_HAVE_WORLDGEN
+#include "mpso_worldgen/worldgen.hpp"
+#endif
+#if MPSO_BENCH_HAVE_OMPL
+#include "ompl_runner.hpp"
+#endif
+
+namespace mb = mpso_bench;
+using mb::World;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+// --- configuration -----------------------------------------------------------
+
+struct Config {
+  std::string out = "bench/results";
+  std::string movingai_dir = MPSO_MOVINGAI_DIR;
+  bool quick = false;
+  bool progress = true;
+  bool ompl = true;
+  std::vector<int> sizes{25, 64, 128};
+  int urban = 50;
+  int walls = 50;
+  int sealed = 5;
+  int walls_max_edge = 64;   // walls at 128^3 cost Theta* minutes per world
+  int sealed_max_edge = 64;  // a sealed goal makes the grid searches fill the whole world
+  int movingai_stride = 100;  // every K-th row; 0 = skip
+  int movingai_limit = 0;     // at most this many rows (0 = all sampled)
+  double movingai_max_optimal = 0.0;  // only rows up to this optimal length (0 = all)
+  std::vector<int> scaling_sizes{25, 32, 48, 64, 96, 128, 192, 256};
+  int scaling = 2;
+  int repeats = 3;
+  std::vector<double> budgets_ms{1.0, 10.0, 100.0};
+  std::string families = "paper,urban,walls,sealed,movingai,scaling";
+  bool has(const std::string& f) const { return ("," + families + ",").find("," + f + ",") != std::string::npos; }
+};
+
+std::vector<int> parse_ints(const std::string& s) {
+  std::vector<int> v;
+  std::stringstream ss(s);
+  std::string t;
+  while (std::getline(ss, t, ',')) v.push_back(std::atoi(t.c_str()));
+  return v;
+}
+
+void usage() {
+  std::fprintf(stderr,
+               "usage: mpso-bench [--quick] [--out DIR] [--families paper,urban,walls,sealed,movingai,scaling]\n"
+               "                  [--sizes 25,64,128] [--urban N] [--walls N] [--sealed N] [--repeats R]\n"
+               "                  [--walls-max-edge E] [--sealed-max-edge E]\n"
+               "                  [--movingai-stride K] [--movingai-limit N] [--movingai-max-optimal L] [--movingai-dir DIR]\n"
+               "                  [--scaling N] [--scaling-sizes 25,...,256] [--budgets 1,10,100] [--no-ompl]\n"
+               "                  [--no-progress]\n");
+}
+
+// --- output ------------------------------------------------------------------
+
+struct Row {
+  std::string family, world, planner;
+  int edge = 0;
+  double budget_ms = 0.0;  // 0 = runs to its own end
+  bool returned = false;   // the planner said it has a path
+  bool valid = false;      // ... and the path passed the independent check
+  double length = 0.0, theta = 0.0, astar = 0.0, optimum = 0.0;
+  std::uint64_t evals = 0;
+  double time_ms = 0.0;
+  std::size_t mem_bytes = 0;
+  std::string mem_kind;
+  int iterations = 0;
+  std::string stop;
+};
+
+class Csv {
+ public:
+  void open(const std::string& path, const std::string& header) {
+    f_.open(path);
+    f_ << header << "\n";
+  }
+  template <class... T>
+  void row(const T&... v) {
+    bool first = true;
+    ((f_ << (first ? "" : ",") << v, first = false), ...);
+    f_ << "\n";
+    f_.flush();
+  }
+
+ private:
+  std::ofstream f_;
+};
+
+Csv g_runs, g_anytime, g_memory;
+int g_violations = 0;
+bool g_expect_path = true;  // of the world being run
+
+void emit(const Row& r) {
+  g_runs.row(r.family, r.world, r.edge, r.planner, r.budget_ms, r.returned ? 1 : 0, r.valid ? 1 : 0, r.length, r.theta,
+             r.astar, r.optimum, r.evals, r.time_ms, r.mem_bytes, r.mem_kind, r.iterations, r.stop);
+  const auto violation = [&](const char* what) {
+    ++g_violations;
+    std::fprintf(stderr, "\n%s: %s on %s\n", what, r.planner.c_str(), r.world.c_str());
+  };
+  if (r.returned && !r.valid) violation("INVALID PATH");
+  if (!g_expect_path && r.returned) violation("PATH RETURNED FOR A SEALED GOAL");
+  const bool reference = r.planner == "astar" || r.planner == "thetastar";
+  if (reference && g_expect_path && !r.valid) violation("GRID REFERENCE FOUND NO PATH");
+  if (r.planner == "astar" && r.optimum > 0.0 && r.valid && std::fabs(r.length - r.optimum) > 1e-6 * r.optimum)
+    violation("A* DIFFERS FROM THE LISTED OPTIMUM");
+}
+
+class ProgressBar {
+ public:
+  void begin(std::size_t total, bool on) {
+    total_ = total;
+    done_ = 0;
+    on_ = on;
+    t0_ = Clock::now();
+  }
+  void tick(const std::string& label) {
+    ++done_;
+    if (!on_) return;
+    const int width = 30;
+    const int fill = total_ == 0 ? width : static_cast<int>(width * done_ / total_);
+    const double el = std::chrono::duration<double>(Clock::now() - t0_).count();
+    std::fprintf(stderr, "\r[%-*s] %zu/%zu %5.0fs %-28s", width, std::string(static_cast<std::size_t>(fill), '#').c_str(),
+                 done_, total_, el, label.c_str());
+    if (done_ == total_) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  }
+
+ private:
+  std::size_t total_ = 0, done_ = 0;
+  bool on_ = true;
+  Clock::time_point t0_;
+};
+ProgressBar g_bar;
+
+// --- measuring ---------------------------------------------------------------
+
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+long proc_status_kb(const char* key) {
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  const std::size_t n = std::strlen(key);
+  while (std::getline(f, line))
+    if (line.compare(0, n, key) == 0) return std::atol(line.c_str() + n + 1);
+  return -1;
+}
+
+// Runs f in a forked child and returns the growth of its peak resident set
+// (VmHWM after f minus VmRSS before it, peak reset through clear_refs) in bytes.
+long child_peak_growth(const std::function<void()>& f) {
+  int fd[2];
+  if (pipe(fd) != 0) return -1;
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fd[0]);
+    { std::ofstream c("/proc/self/clear_refs"); c << "5"; }
+    const long base = proc_status_kb("VmRSS:");
+    f();
+    const long peak = proc_status_kb("VmHWM:");
+    const long growth = (peak - base) * 1024L;
+    ssize_t w = write(fd[1], &growth, sizeof growth);
+    (void)w;
+    _exit(0);
+  }
+  close(fd[1]);
+  long growth = -1;
+  if (read(fd[0], &growth, sizeof growth) != static_cast<ssize_t>(sizeof growth)) growth = -1;
+  close(fd[0]);
+  int st = 0;
+  waitpid(pid, &st, 0);
+  return growth;
+}
+
+// --- verification --------------------------------------------------------------
+
+template <class G>
+bool verify(const G& grid, const std::vector<mpso::Vec3>& pts, const mpso::Cell& s, const mpso::Cell& d, double& length) {
+  length = 0.0;
+  if (pts.size() < 2) return false;
+  const auto at = [](const mpso::Vec3& p, const mpso::Cell& c) {
+    return p.x() == static_cast<float>(c.x) && p.y() == static_cast<float>(c.y) && p.z() == static_cast<float>(c.z);
+  };
+  if (!at(pts.front(), s) || !at(pts.back(), d)) return false;
+  for (const auto& p : pts)
+    for (int a = 0; a < 3; ++a)
+      if (mpso::snap_to_lattice(p(a)) != p(a)) return false;
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    if (!mpso::segment_free(grid, pts[i - 1], pts[i])) return false;
+    const double dx = static_cast<double>(pts[i].x()) - static_cast<double>(pts[i - 1].x());
+    const double dy = static_cast<double>(pts[i].y()) - static_cast<double>(pts[i - 1].y());
+    const double dz = static_cast<double>(pts[i].z()) - static_cast<double>(pts[i - 1].z());
+    length += std::sqrt(dx * dx + dy * dy + dz * dz);
+  }
+  return true;
+}
+
+std::vector<mpso::Vec3> to_points(const std::vector<mpso::Cell>& cells) {
+  std::vector<mpso::Vec3> v;
+  for (const auto& c : cells) v.push_back(mpso::cell_centre(c));
+  return v;
+}
+
+// --- planners ------------------------------------------------------------------
+
+constexpr double kLongRunMs = 200.0;
+
+struct Refs {
+  double theta = 0.0, astar = 0.0;
+};
+
+template <class G>
+Refs run_grid_refs(const World& w, const mb::BitGrid& bg, const G& cg, int repeats, int edge) {
+  Refs refs;
+  for (int which = 0; which < 2; ++which) {
+    const bool theta = which == 1;
+    mb::GridSearchResult res;
+    std::vector<double> times;
+    for (int k = 0; k < repeats; ++k) {
+      const auto t0 = Clock::now();
+      res = theta ? mb::theta_star(bg, w.start, w.goal) : mb::astar(bg, w.start, w.goal);
+      times.push_back(ms_since(t0));
+      if (times.back() > kLongRunMs) break;  // long runs are timed once: their noise is small
+    }
+    Row r;
+    r.family = w.family;
+    r.world = w.name;
+    r.edge = edge;
+    r.planner = theta ? "thetastar" : "astar";
+    r.returned = res.found;
+    double len = 0.0;
+    r.valid = res.found && verify(cg, to_points(res.path), w.start, w.goal, len);
+    r.length = res.found ? res.length : 0.0;
+    r.evals = res.segment_checks;
+    r.time_ms = median(times);
+    r.mem_bytes = res.peak_bytes + bg.bytes();
+    r.mem_kind = "counted";
+    r.iterations = static_cast<int>(std::min<std::uint64_t>(res.expansions, 2000000000ULL));
+    r.optimum = w.listed_optimum;
+    (theta ? refs.theta : refs.astar) = r.valid ? r.length : 0.0;
+    r.theta = refs.theta;
+    r.astar = refs.astar;
+    emit(r);
+  }
+  return refs;
+}
+
+struct MpsoTrace {
+  std::vector<std::pair<double, double>> points;  // (ms, best feasible length) at each improvement
+  double length_at(double ms) const {
+    double best = 0.0;
+    for (const auto& p : points)
+      if (p.first <= ms) best = p.second;
+    return best;  // 0 = no feasible path yet
+  }
+  double time_to(double target) const {
+    for (const auto& p : points)
+      if (p.second <= target) return p.first;
+    return -1.0;
+  }
+};
+
+const char* stop_name(mpso::StopReason s) {
+  switch (s) {
+    case mpso::StopReason::kNone: return "none";
+    case mpso::StopReason::kConverged: return "converged";
+    case mpso::StopReason::kIterationLimit: return "iterations";
+    case mpso::StopReason::kEvaluationLimit: return "evaluations";
+    default: break;  // reasons added to the core later
+  }
+  return "other";
+}
+
+template <class G>
+std::size_t exact_grid_bytes(const G& g) {
+  const mpso::Cell e = g.extent();
+  return (static_cast<std::size_t>(e.x) * static_cast<std::size_t>(e.y) * static_cast<std::size_t>(e.z) + 7U) / 8U;
+}
+
+template <class G>
+MpsoTrace run_mpso(const World& w, const G& cg, const std::string& name, const mpso::Params& params,
+                   std::uint32_t seed, int repeats, const Refs& refs, int edge, bool traced) {
+  using P = mpso::Planner<G, 10, 8>;
+  static P planner;  // static storage: the planner is large for the stack on small targets, as on the host
+  std::vector<double> times;
+  mpso::Status st = mpso::Status::kNotStarted;
+  for (int k = 0; k < repeats; ++k) {
+    const auto t0 = Clock::now();
+    st = planner.plan(cg, w.start, w.goal, params, seed);
+    times.push_back(ms_since(t0));
+    if (times.back() > kLongRunMs) break;
+  }
+  const mpso::Progress pr = planner.progress();
+  Row r;
+  r.family = w.family;
+  r.world = w.name;
+  r.edge = edge;
+  r.planner = name;
+  r.returned = st == mpso::Status::kOk;
+  std::vector<mpso::Vec3> pts;
+  for (int i = 0; i < planner.best_point_count(); ++i) pts.push_back(planner.best_point(i));
+  double len = 0.0;
+  r.valid = r.returned && verify(cg, pts, w.start, w.goal, len);
+  r.length = r.valid ? len : 0.0;
+  r.theta = refs.theta;
+  r.astar = refs.astar;
+  r.optimum = w.listed_optimum;
+  r.evals = pr.evaluations;
+  r.time_ms = median(times);
+  r.mem_bytes = sizeof(P) + exact_grid_bytes(cg);
+  r.mem_kind = "static";
+  r.iterations = pr.iteration;
+  r.stop = stop_name(pr.stop_reason);
+  emit(r);
+
+  MpsoTrace trace;
+  if (!traced) return trace;
+  // The same run again, one evaluation per step, timing each improvement.
+  if (planner.start(cg, w.start, w.goal, params, seed) != mpso::Status::kOk) return trace;
+  const auto t0 = Clock::now();
+  float last = INFINITY;
+  while (planner.step(1) == mpso::Status::kRunning) {
+    const mpso::PathCost c = planner.best_cost();
+    if (c.feasible() && c.length < last) {
+      last = c.length;
+      trace.points.emplace_back(ms_since(t0), static_cast<double>(c.length));
+    }
+  }
+  const mpso::PathCost c = planner.best_cost();
+  if (c.feasible() && c.length < last) trace.points.emplace_back(ms_since(t0), static_cast<double>(c.length));
+  return trace;
+}
+
+// --- one world -------------------------------------------------------------------
+
+struct WorldPlan {
+  bool refs = true, mpso = true, plain = true, ompl = true, anytime = true, memory = false;
+};
+
+template <class G>
+void run_world(const World& w, const mb::BitGrid& bg, const G& cg, const Config& cfg, std::uint32_t seed,
+               const WorldPlan& plan) {
+  const int edge = w.extent[0];
+  g_expect_path = w.expect_path;
+  Refs refs;
+  if (plan.refs) refs = run_grid_refs(w, bg, cg, cfg.repeats, edge);
+  MpsoTrace tuned, paper;
+  if (plan.mpso) {
+    tuned = run_mpso(w, cg, "mpso-tuned", mpso::tuned_preset(), seed, cfg.repeats, refs, edge, plan.anytime);
+    paper = run_mpso(w, cg, "mpso-paper", mpso::paper_preset(), seed, cfg.repeats, refs, edge, plan.anytime);
+  }
+  if (plan.plain) run_mpso(w, cg, "pso-plain", mpso::plain_pso_preset(), seed, cfg.repeats, refs, edge, false);
+  double ompl_best = 0.0;
+  std::string ompl_best_name = "none";
+#if MPSO_BENCH_HAVE_OMPL
+  if (plan.ompl && cfg.ompl) {
+    for (const mb::OmplPlanner p : mb::kOmplPlanners) {
+      for (const double b : cfg.budgets_ms) {
+        const mb::OmplResult o = mb::run_ompl(bg, w.start, w.goal, p, b / 1000.0);
+        Row r;
+        r.family = w.family;
+        r.world = w.name;
+        r.edge = edge;
+        r.planner = mb::ompl_planner_name(p);
+        r.budget_ms = b;
+        r.returned = o.exact;
+        double len = 0.0;
+        r.valid = o.exact && verify(cg, o.path, w.start, w.goal, len);
+        r.length = r.valid ? len : 0.0;
+        r.theta = refs.theta;
+        r.astar = refs.astar;
+        r.optimum = w.listed_optimum;
+        r.evals = o.collision_checks;
+        r.time_ms = o.solve_ms;
+        r.mem_kind = "rss";
+        emit(r);
+        if (b == cfg.budgets_ms.back() && r.valid && (ompl_best == 0.0 || r.length < ompl_best)) {
+          ompl_best = r.length;
+          ompl_best_name = r.planner;
+        }
+      }
+    }
+  }
+#endif
+  if (plan.mpso && plan.anytime) {
+    // MPSO at the same wall-time budgets (from the traced run), and the time it
+    // needs to reach the best OMPL length of the largest budget.
+    for (int k = 0; k < 2; ++k) {
+      const MpsoTrace& t = k == 0 ? tuned : paper;
+      for (const double b : cfg.budgets_ms) {
+        Row r;
+        r.family = w.family;
+        r.world = w.name;
+        r.edge = edge;
+        r.planner = k == 0 ? "mpso-tuned" : "mpso-paper";
+        r.budget_ms = b;
+        r.length = t.length_at(b);
+        r.returned = r.valid = r.length > 0.0;  // trace points are verified feasible by the planner's own cost
+        r.theta = refs.theta;
+        r.astar = refs.astar;
+        r.optimum = w.listed_optimum;
+        r.time_ms = std::min(b, t.points.empty() ? b : t.points.back().first);
+        r.mem_kind = "static";
+        emit(r);
+      }
+      g_anytime.row(w.family, w.name, edge, k == 0 ? "mpso-tuned" : "mpso-paper", ompl_best, ompl_best_name,
+                    t.points.empty() ? 0.0 : t.points.back().second, t.points.empty() ? -1.0 : t.points.back().first,
+                    ompl_best > 0.0 ? t.time_to(ompl_best * (1.0 + 1e-9)) : -1.0);
+    }
+  }
+  if (plan.memory) {
+    // Peak resident growth of one run per planner, each in its own child process.
+    // The growth of an empty child (page faults of the measurement itself) is subtracted.
+    static const long floor_bytes = child_peak_growth([] {});
+    const auto measure = [&](const std::string& name, const std::function<void()>& f, std::size_t counted) {
+      g_memory.row(w.family, edge, name, std::max(0L, child_peak_growth(f) - floor_bytes), counted);
+    };
+    measure("astar", [&] { (void)mb::astar(bg, w.start, w.goal); }, 0);
+    measure("thetastar", [&] { (void)mb::theta_star(bg, w.start, w.goal); }, 0);
+    measure("mpso-tuned", [&] {
+      static mpso::Planner<G, 10, 8> p;
+      (void)p.plan(cg, w.start, w.goal, mpso::tuned_preset(), seed);
+    }, sizeof(mpso::Planner<G, 10, 8>) + exact_grid_bytes(cg));
+#if MPSO_BENCH_HAVE_OMPL
+    if (cfg.ompl)
+      for (const mb::OmplPlanner p : mb::kOmplPlanners)
+        measure(mb::ompl_planner_name(p), [&] { (void)mb::run_ompl(bg, w.start, w.goal, p, cfg.budgets_ms.back() / 1000.0); }, 0);
+#endif
+  }
+}
+
+// Core grids of fixed capacity, in static storage; a world uses the smallest that fits.
+using G32 = mpso::OccupancyGrid<32, 32, 32>;
+using G64 = mpso::OccupancyGrid<64, 64, 64>;
+using G128 = mpso::OccupancyGrid<128, 128, 128>;
+using G256 = mpso::OccupancyGrid<256, 256, 256>;
+using GA1 = mpso::OccupancyGrid<896, 390, 255>;
+
+template <class G>
+G& core_grid() {
+  static G g;
+  return g;
+}
+
+void run_any(const World& w, const Config& cfg, std::uint32_t seed, const WorldPlan& plan) {
+  mb::BitGrid bg;
+  mb::fill(w, bg);
+  const int m = std::max({w.extent[0], w.extent[1], w.extent[2]});
+  const auto go = [&](auto& cg) {
+    mb::fill(w, cg);
+    run_world(w, bg, cg, cfg, seed, plan);
+  };
+  if (m <= 32) go(core_grid<G32>());
+  else if (m <= 64) go(core_grid<G64>());
+  else if (m <= 128) go(core_grid<G128>());
+  else go(core_grid<G256>());
+}
+
+#if MPSO_BENCH_HAVE_WORLDGEN
+World from_scenario(const mpso_host::Scenario& sc, const char* family, bool expect_path) {
+  World w;
+  w.name = sc.name;
+  w.family = family;
+  for (int a = 0; a < 3; ++a) w.extent[a] = sc.extent[a];
+  w.start = sc.start;
+  w.goal = sc.goal;
+  w.boxes = sc.boxes;
+  w.cells = sc.cells;
+  w.expect_path = expect_path;
+  return w;
+}
+#endif
+
+// A generated world of `family` (urban, walls, sealed); false when the generator is not built.
+bool generate(const std::string& family, int edge, std::uint32_t seed, World& w) {
+#if MPSO_BENCH_HAVE_WORLDGEN
+  if (family == "urban") w = from_scenario(mpso_worldgen::generate_urban(edge, seed), "urban", true);
+  else if (family == "walls") w = from_scenario(mpso_worldgen::generate_walls(edge, seed), "walls", true);
+  else w = from_scenario(mpso_worldgen::generate_sealed(edge, seed), "sealed", false);
+  return true;
+#else
+  (void)family; (void)edge; (void)seed; (void)w;
+  return false;
+#endif
+}
+
+World paper_world(const mpso::EnvironmentSpec& e) {
+  World w;
+  w.name = e.name;
+  w.family = "paper";
+  w.extent[0] = e.extent.x;
+  w.extent[1] = e.extent.y;
+  w.extent[2] = e.extent.z;
+  w.start = e.start;
+  w.goal = e.goal;
+  w.boxes.assign(e.boxes, e.boxes + e.box_count);
+  return w;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Config cfg;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        usage();
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--quick") {
+      cfg.quick = true;
+      cfg.sizes = {25};
+      cfg.urban = 2;
+      cfg.walls = 2;
+      cfg.sealed = 2;
+      cfg.movingai_stride = 97;
+      cfg.movingai_limit = 3;
+      cfg.movingai_max_optimal = 60.0;
+      cfg.scaling_sizes = {25, 32};
+      cfg.scaling = 1;
+      cfg.repeats = 1;
+      cfg.budgets_ms = {1.0, 5.0};
+    } else if (a == "--out") cfg.out = next();
+    else if (a == "--families") cfg.families = next();
+    else if (a == "--sizes") cfg.sizes = parse_ints(next());
+    else if (a == "--urban") cfg.urban = std::atoi(next().c_str());
+    else if (a == "--walls") cfg.walls = std::atoi(next().c_str());
+    else if (a == "--sealed") cfg.sealed = std::atoi(next().c_str());
+    else if (a == "--repeats") cfg.repeats = std::max(1, std::atoi(next().c_str()));
+    else if (a == "--movingai-stride") cfg.movingai_stride = std::atoi(next().c_str());
+    else if (a == "--movingai-limit") cfg.movingai_limit = std::atoi(next().c_str());
+    else if (a == "--movingai-max-optimal") cfg.movingai_max_optimal = std::atof(next().c_str());
+    else if (a == "--movingai-dir") cfg.movingai_dir = next();
+    else if (a == "--walls-max-edge") cfg.walls_max_edge = std::atoi(next().c_str());
+    else if (a == "--sealed-max-edge") cfg.sealed_max_edge = std::atoi(next().c_str());
+    else if (a == "--scaling") cfg.scaling = std::atoi(next().c_str());
+    else if (a == "--scaling-sizes") cfg.scaling_sizes = parse_ints(next());
+    else if (a == "--budgets") {
+      cfg.budgets_ms.clear();
+      for (int v : parse_ints(next())) cfg.budgets_ms.push_back(v);
+    } else if (a == "--no-ompl") cfg.ompl = false;
+    else if (a == "--no-progress") cfg.progress = false;
+    else {
+      usage();
+      return 2;
+    }
+  }
+#if MPSO_BENCH_HAVE_OMPL
+  mb::ompl_seed(12345U);
+#else
+  cfg.ompl = false;
+#endif
+  std::string mk = "mkdir -p '" + cfg.out + "'";
+  if (std::system(mk.c_str()) != 0) return 2;
+  g_runs.open(cfg.out + "/runs.csv",
+              "family,world,edge,planner,budget_ms,returned,valid,length,theta,astar,optimum,evals,time_ms,mem_bytes,"
+              "mem_kind,iterations,stop");
+  g_anytime.open(cfg.out + "/anytime.csv",
+                 "family,world,edge,planner,ompl_best,ompl_best_planner,mpso_final,mpso_final_ms,mpso_time_to_ompl_best_ms");
+  g_memory.open(cfg.out + "/memory.csv", "family,edge,planner,rss_growth_bytes,static_bytes");
+
+  // The work list, so the progress bar knows its length.
+  struct Job {
+    World w;
+    std::uint32_t seed = 1;
+    WorldPlan plan;
+  };
+  std::vector<Job> jobs;
+  if (cfg.has("paper")) {
+    jobs.push_back({paper_world(mpso::kPaperEnv1), 1U, {}});
+    jobs.push_back({paper_world(mpso::kPaperEnv2), 2U, {}});
+  }
+  for (const int n : cfg.sizes) {
+    for (const std::string fam : {"urban", "walls", "sealed"}) {
+      if (!cfg.has(fam)) continue;
+      if (fam == "walls" && n > cfg.walls_max_edge) continue;
+      if (fam == "sealed" && n > cfg.sealed_max_edge) continue;
+      const int count = fam == "urban" ? cfg.urban : fam == "walls" ? cfg.walls : cfg.sealed;
+      for (int k = 0; k < count; ++k) {
+        Job j;
+        if (!generate(fam, n, static_cast<std::uint32_t>(k), j.w)) break;
+        j.seed = static_cast<std::uint32_t>(k + 1);
+        j.plan.memory = fam == "urban" && k == 0;
+        j.plan.anytime = fam != "sealed";
+        jobs.push_back(j);
+      }
+    }
+  }
+  if (cfg.has("scaling"))
+    for (const int n : cfg.scaling_sizes)
+      for (int k = 0; k < cfg.scaling; ++k) {
+        Job j;
+        if (!generate("urban", n, static_cast<std::uint32_t>(1000 + k), j.w)) break;
+        j.w.family = "scaling";
+        j.seed = static_cast<std::uint32_t>(k + 1);
+        j.plan.plain = false;
+        j.plan.ompl = false;
+        j.plan.anytime = false;
+        j.plan.memory = k == 0;
+        jobs.push_back(j);
+      }
+  // Moving AI rows share one map.
+  World a1;
+  std::vector<mb::MovingAiRow> rows;
+  std::vector<std::size_t> picked;
+  if (cfg.has("movingai") && cfg.movingai_stride > 0) {
+    if (mb::load_movingai_map(cfg.movingai_dir + "/A1.3dmap", a1) &&
+        mb::load_movingai_scen(cfg.movingai_dir + "/A1.3dmap.3dscen", rows)) {
+      for (std::size_t i = 0; i < rows.size(); i += static_cast<std::size_t>(cfg.movingai_stride)) {
+        if (cfg.movingai_limit > 0 && picked.size() >= static_cast<std::size_t>(cfg.movingai_limit)) break;
+        if (cfg.movingai_max_optimal > 0.0 && rows[i].optimal > cfg.movingai_max_optimal) continue;
+        picked.push_back(i);
+      }
+    } else {
+      std::fprintf(stderr, "Moving AI files not found in %s: family skipped\n", cfg.movingai_dir.c_str());
+    }
+  }
+
+  g_bar.begin(jobs.size() + picked.size(), cfg.progress);
+  for (const Job& j : jobs) {
+    run_any(j.w, cfg, j.seed, j.plan);
+    g_bar.tick(j.w.name);
+  }
+  if (!picked.empty()) {
+    mb::BitGrid bg;
+    mb::fill(a1, bg);
+    GA1& cg = core_grid<GA1>();
+    mb::fill(a1, cg);
+    for (const std::size_t i : picked) {
+      World w;  // the map's cells stay in the grids; this carries start/goal only
+      w.family = "movingai";
+      w.name = "A1-" + std::to_string(i);
+      w.extent[0] = a1.extent[0];
+      w.extent[1] = a1.extent[1];
+      w.extent[2] = a1.extent[2];
+      w.start = rows[i].start;
+      w.goal = rows[i].goal;
+      w.listed_optimum = rows[i].optimal;
+      WorldPlan p;
+      p.memory = i == picked.front();
+      run_world(w, bg, cg, cfg, static_cast<std::uint32_t>(i + 1), p);
+      g_bar.tick(w.name);
+    }
+  }
+  std::fprintf(stderr, "wrote %s/{runs,anytime,memory}.csv; %d violations\n", cfg.out.c_str(), g_violations);
+  return g_violations == 0 ? 0 : 1;
+}
