@@ -5,9 +5,10 @@ find_package(doctest REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 set(MPSO_FRONTEND_MOVINGAI_DIR "${PROJECT_SOURCE_DIR}/../shared/data/movingai" CACHE PATH
     "Moving AI A1 map and scenarios for the front end tests (skipped when absent)")
-# Generated worlds the planner cannot solve are reported as skipped (exit 77)
-# unless this is ON; paper environments always require a path.
-option(MPSO_REQUIRE_PATH_ON_GENERATED_WORLDS "Fail, not skip, when mpso-plan finds no path on a generated world" OFF)
+# Issue 2 requires a path on generated worlds too. OFF turns "no_path" there
+# into a skipped test (exit 77) while a planner change is being worked on;
+# an invalid path fails either way, and paper environments always need a path.
+option(MPSO_REQUIRE_PATH_ON_GENERATED_WORLDS "Fail, not skip, when mpso-plan finds no path on a generated world" ON)
 
 add_executable(mpso_frontend_tests
   test_main.cpp test_scenario_parser.cpp test_result_json.cpp test_paper_env_files.cpp test_worldgen.cpp

@@ -2,7 +2,8 @@
 // smallest compiled capacity that holds a scenario.
 //
 // The grids, the reachability scratch grid and the planner live in static
-// storage, one set per capacity: the Moving AI A1 map alone is 11 MB of bits,
+// storage, one set per capacity: the Moving AI A1 map alone is 11 MB of bits
+// per grid (four grids: world, reachability proof, two for the guide route),
 // far beyond any stack, and a fixed set of sizes is what a target would have.
 #pragma once
 
@@ -38,9 +39,11 @@ struct RunOutcome {
 template <int NX, int NY, int NZ>
 struct Workspace {
   using Grid = mpso::OccupancyGrid<NX, NY, NZ>;
+  using Planner = mpso::Planner<Grid, kMaxParticles, kMaxWaypoints>;
   Grid grid;
   Grid reached;
-  mpso::Planner<Grid, kMaxParticles, kMaxWaypoints> planner;
+  typename Planner::Scratch guide;  // lent to the planner for its guide-route fallback
+  Planner planner;
 };
 
 template <int NX, int NY, int NZ>
@@ -79,7 +82,7 @@ RunOutcome run_on(const RunRequest& req) {
 
   t0 = std::chrono::steady_clock::now();
   auto& planner = ws.planner;
-  out.status = planner.start(ws.grid, s.start, s.goal, req.params, req.seed);
+  out.status = planner.start(ws.grid, s.start, s.goal, req.params, req.seed, &ws.guide);
   if (out.status != mpso::Status::kOk) return out;
   // One evaluation per step: the same search as plan() (the budget only cuts
   // the work into pieces), sampled after every iteration for the plot.
