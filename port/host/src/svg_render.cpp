@@ -300,6 +300,30 @@ std::string endpoint_marks(double sx, double sy, double gx, double gy, double r)
   return o;
 }
 
+// What the marks of the 3D view mean.
+std::string legend_3d(double x, double y) {
+  std::string o = "<rect x=\"" + num(x) + "\" y=\"" + num(y) + "\" width=\"196\" height=\"124\" class=\"legend\"/>\n";
+  const double lx = x + 12.0, tx = x + 46.0;
+  double ly = y + 20.0;
+  o += endpoint_marks(lx + 10.0, ly - 4.0, lx + 10.0, ly + 16.0, 7.0);
+  o += text(tx, ly, "start S", "tick");
+  ly += 20.0;
+  o += text(tx, ly, "destination D", "tick");
+  ly += 20.0;
+  o += "<circle cx=\"" + num(lx + 10.0) + "\" cy=\"" + num(ly - 4.0) + "\" r=\"3.6\" class=\"wp\"/>\n";
+  o += text(tx, ly, "waypoint (gbest)", "tick");
+  ly += 20.0;
+  o += "<path class=\"path\" d=\"M" + num(lx) + " " + num(ly - 4.0) + "h22\"/>\n";
+  o += text(tx, ly, "path, visible", "tick");
+  ly += 20.0;
+  o += "<path class=\"ghost\" d=\"M" + num(lx) + " " + num(ly - 4.0) + "h22\"/>\n";
+  o += text(tx, ly, "path behind obstacles", "tick");
+  ly += 20.0;
+  o += "<path class=\"shadow\" d=\"M" + num(lx) + " " + num(ly - 4.0) + "h22\"/>\n";
+  o += text(tx, ly, "shadow on the floor", "tick");
+  return o;
+}
+
 std::string view_3d(const Scenario& s, const Voxels& v, const PlanResult& r, const Rect& area) {
   Camera cam(-58.0, 26.0);
   const Rect inner{area.x + 30.0, area.y + 50.0, area.w - 60.0, area.h - 80.0};
@@ -346,6 +370,19 @@ std::string view_3d(const Scenario& s, const Voxels& v, const PlanResult& r, con
   std::vector<Item> items;
   add_faces(v, cam, items);
   add_path(pts, cam, items);
+  // Start and goal cells are free, so they sort like path pieces.
+  {
+    const P3 sp = {static_cast<double>(s.start.x), static_cast<double>(s.start.y), static_cast<double>(s.start.z)};
+    const P3 gp = {static_cast<double>(s.goal.x), static_cast<double>(s.goal.y), static_cast<double>(s.goal.z)};
+    const auto key_of = [&cam](const mpso::Cell& c) {
+      return static_cast<long>(cam.sign[0]) * c.x + static_cast<long>(cam.sign[1]) * c.y +
+             static_cast<long>(cam.sign[2]) * c.z;
+    };
+    const std::string both = endpoint_marks(cam.sx(sp), cam.sy(sp), cam.sx(gp), cam.sy(gp), 9.0);
+    const std::size_t split = both.find("<circle", 1);  // start's circle+label, then goal's
+    items.push_back({key_of(s.start), both.substr(0, split)});
+    items.push_back({key_of(s.goal), both.substr(split)});
+  }
   std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.key < b.key; });
   for (const Item& it : items) o += it.svg;
   // The whole path once more, thin and dashed, so hidden stretches still show.
@@ -354,9 +391,11 @@ std::string view_3d(const Scenario& s, const Voxels& v, const PlanResult& r, con
     for (std::size_t i = 0; i < pts.size(); ++i) d += (i == 0 ? "M" : "L") + cam.pt(pts[i]);
     o += "<path class=\"ghost\" d=\"" + d + "\"/>\n";
   }
-  const P3 sp = {static_cast<double>(s.start.x), static_cast<double>(s.start.y), static_cast<double>(s.start.z)};
-  const P3 gp = {static_cast<double>(s.goal.x), static_cast<double>(s.goal.y), static_cast<double>(s.goal.z)};
-  o += endpoint_marks(cam.sx(sp), cam.sy(sp), cam.sx(gp), cam.sy(gp), 9.0);
+  // Start and goal: an outline on top, so a hidden one is still found.
+  for (const mpso::Cell& c : {s.start, s.goal}) {
+    const P3 p = {static_cast<double>(c.x), static_cast<double>(c.y), static_cast<double>(c.z)};
+    o += "<circle cx=\"" + num(cam.sx(p)) + "\" cy=\"" + num(cam.sy(p)) + "\" r=\"13\" class=\"ghostmark\"/>\n";
+  }
   return o;
 }
 
@@ -393,27 +432,52 @@ std::string plane_axes(const Plane& pl, const char* xl, const char* yl) {
   return o;
 }
 
-// Cells of a 2D field drawn as runs of equal value along x (few elements).
+// Cells of a 2D field drawn as rectangles: runs of equal value along x,
+// merged with identical runs in the rows above (few elements, no seams).
 template <class Value>
 std::string field_runs(const Plane& pl, int nx, int ny, int block, const Value& value, int vmax) {
+  struct Run {
+    int x0, x1, val, y0;
+  };
   std::string o;
-  for (int y = 0; y < ny; ++y) {
-    int x = 0;
-    while (x < nx) {
-      const int val = value(x, y);
-      int end = x + 1;
-      while (end < nx && value(end, y) == val) ++end;
-      if (val > 0) {
-        const std::string colour = ramp(static_cast<double>(val) / vmax);
-        const double left = pl.x0 + x * block * pl.cs;
-        const double right = std::min(pl.x0 + end * block * pl.cs, pl.x0 + pl.w * pl.cs);
-        const double top = pl.y0 + (pl.h - std::min((y + 1) * block, pl.h)) * pl.cs;
-        const double bot = pl.y0 + (pl.h - y * block) * pl.cs;
-        o += "<rect x=\"" + num(left, 2) + "\" y=\"" + num(top, 2) + "\" width=\"" + num(right - left, 2) +
-             "\" height=\"" + num(bot - top, 2) + "\" fill=\"" + colour + "\" stroke=\"" + colour + "\" stroke-width=\"0.6\"/>\n";
+  const auto emit = [&](const Run& r, int y_end) {
+    const std::string colour = ramp(static_cast<double>(r.val) / vmax);
+    const double left = pl.x0 + r.x0 * block * pl.cs;
+    const double right = std::min(pl.x0 + r.x1 * block * pl.cs, pl.x0 + pl.w * pl.cs);
+    const double top = pl.y0 + (pl.h - std::min(y_end * block, pl.h)) * pl.cs;
+    const double bot = pl.y0 + (pl.h - r.y0 * block) * pl.cs;
+    o += "<rect x=\"" + num(left, 2) + "\" y=\"" + num(top, 2) + "\" width=\"" + num(right - left, 2) +
+         "\" height=\"" + num(bot - top, 2) + "\" fill=\"" + colour + "\" stroke=\"" + colour +
+         "\" stroke-width=\"0.6\"/>\n";
+  };
+  std::vector<Run> open;  // runs still growing upwards
+  for (int y = 0; y <= ny; ++y) {
+    std::vector<Run> row;
+    if (y < ny) {
+      int x = 0;
+      while (x < nx) {
+        const int val = value(x, y);
+        int end = x + 1;
+        while (end < nx && value(end, y) == val) ++end;
+        if (val > 0) row.push_back({x, end, val, y});
+        x = end;
       }
-      x = end;
     }
+    std::vector<Run> next;
+    for (Run r : row) {
+      const auto same = std::find_if(open.begin(), open.end(), [&r](const Run& q) {
+        return q.x0 == r.x0 && q.x1 == r.x1 && q.val == r.val;
+      });
+      if (same != open.end()) {
+        r.y0 = same->y0;
+        same->val = -1;  // continued, not closed
+      }
+      next.push_back(r);
+    }
+    for (const Run& q : open) {
+      if (q.val >= 0) emit(q, y);
+    }
+    open = next;
   }
   return o;
 }
@@ -502,8 +566,24 @@ std::string convergence(const PlanResult& r, const SvgCaption& cap, const Rect& 
       hi = std::max(hi, static_cast<double>(c.length));
     }
   }
+  // A poor first path (often twice the final length) would squash the part
+  // worth reading; clip the scale at a few times the final excess instead.
+  float final_length = -1.0F;
+  for (const auto& c : r.convergence) {
+    if (c.blocked_cells == 0U) final_length = c.length;
+  }
+  bool clipped = false;
+  if (final_length > 0.0F) {
+    const double line_length = static_cast<double>(cap.straight_line);
+    const double excess = static_cast<double>(final_length) - line_length;
+    const double cap_hi = line_length + std::max(4.0 * excess, 0.12 * line_length);
+    if (hi > cap_hi) {
+      hi = cap_hi;
+      clipped = true;
+    }
+  }
   const double pad = std::max(0.5, (hi - lo) * 0.08);
-  lo = std::max(0.0, lo - pad);
+  lo = std::max(0.0, lo - 2.5 * pad);
   hi += pad;
   const double it_max = std::max(1.0, static_cast<double>(r.convergence.back().iteration));
   const auto X = [&](double it) { return pr.x + pr.w * it / it_max; };
@@ -538,7 +618,7 @@ std::string convergence(const PlanResult& r, const SvgCaption& cap, const Rect& 
     o += text(pr.x + 6.0, pr.y + 16.0, "gbest collides", "note", "start");
   }
   o += line(pr.x, Y(cap.straight_line), pr.x + pr.w, Y(cap.straight_line), "bound");
-  o += text(pr.x + pr.w - 6.0, Y(cap.straight_line) - 6.0, "straight line " + num(cap.straight_line, 2), "note", "end");
+  o += text(pr.x + pr.w - 6.0, Y(cap.straight_line) + 15.0, "straight line " + num(cap.straight_line, 2), "note", "end");
   std::string d;
   double last_y = 0.0;
   bool started = false;
@@ -552,7 +632,10 @@ std::string convergence(const PlanResult& r, const SvgCaption& cap, const Rect& 
   }
   if (started) {
     d += "H" + num(X(it_max));
-    o += "<path class=\"conv\" d=\"" + d + "\"/>\n";
+    o += "<defs><clipPath id=\"plotclip\"><rect x=\"" + num(pr.x) + "\" y=\"" + num(pr.y) + "\" width=\"" +
+         num(pr.w) + "\" height=\"" + num(pr.h) + "\"/></clipPath></defs>\n";
+    o += "<path class=\"conv\" clip-path=\"url(#plotclip)\" d=\"" + d + "\"/>\n";
+    if (clipped) o += text(pr.x + pr.w - 6.0, pr.y + 16.0, "scale clipped: early gbest lengths are off the top", "note", "end");
     o += "<circle cx=\"" + num(X(it_max)) + "\" cy=\"" + num(last_y) + "\" r=\"4\" class=\"convend\"/>\n";
   }
   return o;
@@ -578,7 +661,9 @@ const char* kStyle =
     ".ghost{stroke:#d7301f;stroke-width:1.4;stroke-dasharray:5 4;fill:none;opacity:0.75}\n"
     ".shadow{stroke:#8c8577;stroke-width:2;stroke-dasharray:2 3;fill:none;opacity:0.8}\n"
     ".wp{fill:#111;stroke:#fff;stroke-width:1.2}\n"
+    ".ghostmark{fill:none;stroke:#555;stroke-width:1;stroke-dasharray:2 2;opacity:0.7}\n"
     ".start{fill:#1a9641;stroke:#fff;stroke-width:2}.goal{fill:#7b3294;stroke:#fff;stroke-width:2}\n"
+    ".legend{fill:#fff;stroke:#d5d9de;stroke-width:1;opacity:0.92}\n"
     ".infeasible{fill:#f6dcd7;opacity:0.7}.bound{stroke:#2b83ba;stroke-width:1.2;stroke-dasharray:6 4}\n"
     ".conv{stroke:#d7301f;stroke-width:2.2;fill:none}.convend{fill:#d7301f}\n"
     "</style>\n";
@@ -625,8 +710,9 @@ std::string render_svg(const Scenario& s, const PlanResult& r, const SvgCaption&
     voxel_view = faces <= kMaxFaces;
   }
   if (voxel_view) {
-    o += panel(main_area, "3D view (obstacles, path, waypoints; dashed: hidden stretches and floor shadow)");
+    o += panel(main_area, "3D view (oblique projection)");
     o += view_3d(s, v, r, main_area);
+    o += legend_3d(main_area.x + main_area.w - 210.0, main_area.y + 44.0);
     o += top_view(s, r, right_top, "Top view (x-y), shaded by obstacle height");
   } else {
     o += top_view(s, r, main_area, "Top view (x-y): height map of the obstacles, path projected");
