@@ -1,10 +1,56 @@
-find_package(doctest REQUIRED)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
 
-add_executable(mpso_core_tests main.cpp ${MPSO_CORE_TEST_SOURCES})
+# doctest: the host package's target on the host. Cross builds take only its
+# single header (copied into the build tree: the package's include directory
+# is /usr/include, which must not reach a cross compiler) and run the suite
+# through the target's test main (Unity reporter by default, exit status).
+if(CMAKE_CROSSCOMPILING)
+  find_path(MPSO_DOCTEST_HEADER_DIR doctest/doctest.h PATHS /usr/include /usr/local/include
+            NO_DEFAULT_PATH NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+  configure_file(${MPSO_DOCTEST_HEADER_DIR}/doctest/doctest.h
+                 ${CMAKE_CURRENT_BINARY_DIR}/doctest-include/doctest/doctest.h COPYONLY)
+  add_library(mpso_doctest INTERFACE)
+  target_include_directories(mpso_doctest SYSTEM INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/doctest-include)
+  if(MPSO_PLATFORM STREQUAL "cortex-m")
+    # No threads, no signals, no exceptions (the toolchain sets -fno-exceptions):
+    # a failed REQUIRE is then reported like a failed CHECK and the case goes on.
+    target_compile_definitions(mpso_doctest INTERFACE DOCTEST_CONFIG_NO_MULTITHREADING DOCTEST_CONFIG_NO_POSIX_SIGNALS
+                               DOCTEST_CONFIG_NO_EXCEPTIONS_BUT_WITH_ALL_ASSERTS)
+  endif()
+  set(MPSO_DOCTEST_TARGET mpso_doctest)
+  set(MPSO_TEST_MAIN ${PROJECT_SOURCE_DIR}/port/test/doctest_main.cpp)
+  include(${PROJECT_SOURCE_DIR}/port/platform.cmake)
+else()
+  find_package(doctest REQUIRED)
+  set(MPSO_DOCTEST_TARGET doctest::doctest)
+  set(MPSO_TEST_MAIN main.cpp)
+endif()
+
+add_executable(mpso_core_tests ${MPSO_TEST_MAIN} unity_reporter.cpp ${MPSO_CORE_TEST_SOURCES})
 target_include_directories(mpso_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mpso_core_tests PRIVATE mpso::core mpso::warnings doctest::doctest)
+target_link_libraries(mpso_core_tests PRIVATE mpso::core mpso::warnings ${MPSO_DOCTEST_TARGET})
+if(CMAKE_CROSSCOMPILING)
+  target_link_libraries(mpso_core_tests PRIVATE mpso::platform_hosted)
+  set(MPSO_TARGET_TEST_SEEDS 5 CACHE STRING "random seeds per planner property test on Cortex-M targets")
+  if(MPSO_PLATFORM STREQUAL "cortex-m")
+    # Fewer random seeds per property on the slow emulated MCUs.
+    target_compile_definitions(mpso_core_tests PRIVATE MPSO_TEST_SEEDS=${MPSO_TARGET_TEST_SEEDS})
+  endif()
+endif()
 add_test(NAME core_tests COMMAND mpso_core_tests)
+
+# The Unity reporter prints what Unity tools expect (checked on the host and,
+# through the emulator, on every target).
+add_executable(mpso_unity_reporter_test unity_reporter_test.cpp)
+target_include_directories(mpso_unity_reporter_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mpso_unity_reporter_test PRIVATE mpso::warnings ${MPSO_DOCTEST_TARGET})
+if(CMAKE_CROSSCOMPILING)
+  target_link_libraries(mpso_unity_reporter_test PRIVATE mpso::platform_hosted)
+endif()
+add_test(NAME unity_reporter_output
+  COMMAND ${CMAKE_COMMAND} "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}"
+          -DPROGRAM=$<TARGET_FILE:mpso_unity_reporter_test>
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_unity_output.cmake)
 
 # The core builds without exceptions and RTTI, and references no allocator:
 # compile one translation unit that instantiates the whole planner that way
@@ -16,8 +62,14 @@ add_test(NAME core_references_no_allocator
   COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJECTS=$<TARGET_OBJECTS:mpso_core_freestanding_check>
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_allocator.cmake)
 
-# Suites owned by other parts of the project, each in its own folder.
-foreach(part frontend determinism hardening fuzz)
+# Suites owned by other parts of the project, each in its own folder. Cross
+# builds take the ones that run on a target.
+if(CMAKE_CROSSCOMPILING)
+  set(MPSO_TEST_PARTS determinism)
+else()
+  set(MPSO_TEST_PARTS frontend determinism hardening fuzz)
+endif()
+foreach(part IN LISTS MPSO_TEST_PARTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -87,3 +87,22 @@ void _init(void);
 void _init(void) {}
 void _fini(void);
 void _fini(void) {}
+
+int _open(const char* path, int flags, int mode);
+int _open(const char* path, int flags, int mode) {
+  (void)path;
+  (void)flags;
+  (void)mode;
+  errno = ENOSYS;
+  return -1;
+}
+
+/* No real-time clock: time stands at the epoch (doctest's timer reads 0). */
+struct timeval;
+int _gettimeofday(struct timeval* tv, void* tz);
+int _gettimeofday(struct timeval* tv, void* tz) {
+  (void)tv;
+  (void)tz;
+  errno = ENOSYS;
+  return -1;
+}

@@ -1,0 +1,40 @@
+# Determinism: the probe (determinism.cpp) on this build's platform. A cross
+# build also builds its host twin from the same source (an ExternalProject with
+# the build machine's compiler, so the host's answer is computed in the same
+# test run) and the test `determinism_matches_host` compares the two outputs.
+include(${PROJECT_SOURCE_DIR}/port/platform.cmake)
+
+add_executable(mpso_determinism determinism.cpp)
+target_link_libraries(mpso_determinism PRIVATE mpso::core mpso::warnings mpso::platform)
+
+if(NOT CMAKE_CROSSCOMPILING)
+  # The host against itself, run twice: repeatable, and the output format the
+  # cross targets compare against.
+  add_test(NAME determinism_host_repeatable
+    COMMAND ${CMAKE_COMMAND} -DHOST=$<TARGET_FILE:mpso_determinism> -DTARGET=$<TARGET_FILE:mpso_determinism>
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_digests.cmake)
+  return()
+endif()
+
+set(MPSO_HOST_DETERMINISM "" CACHE FILEPATH
+    "host build of mpso_determinism to compare with (empty: build the host twin here)")
+if(MPSO_HOST_DETERMINISM)
+  set(host_program ${MPSO_HOST_DETERMINISM})
+else()
+  include(ExternalProject)
+  set(twin_dir ${CMAKE_CURRENT_BINARY_DIR}/host-twin)
+  # Only the build machine's compiler: no toolchain file, no cross flags.
+  ExternalProject_Add(mpso_determinism_host_twin
+    SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/host-twin
+    BINARY_DIR ${twin_dir}
+    CMAKE_ARGS -DCMAKE_BUILD_TYPE=Release -DMPSO_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+    BUILD_COMMAND ${CMAKE_COMMAND} --build ${twin_dir} -j 2
+    INSTALL_COMMAND ""
+    BUILD_ALWAYS TRUE
+    BUILD_BYPRODUCTS ${twin_dir}/mpso_determinism)
+  add_dependencies(mpso_determinism mpso_determinism_host_twin)
+  set(host_program ${twin_dir}/mpso_determinism)
+endif()
+add_test(NAME determinism_matches_host
+  COMMAND ${CMAKE_COMMAND} "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DHOST=${host_program}
+          -DTARGET=$<TARGET_FILE:mpso_determinism> -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_digests.cmake)

@@ -1,0 +1,191 @@
+// Determinism probe: plans a fixed set of worlds x presets x seeds and prints,
+// per case, the outcome and an FNV-1a 64 digest of the exact bits of every
+// waypoint (plus status, iterations, evaluations, cost), then one digest of
+// everything. The same source runs on the host and on every target; the test
+// compares the two outputs line by line (compare_digests.cmake). No printf, no
+// heap: it links with the firmware's no-allocator platform on bare metal.
+#include <cstddef>
+#include <cstdint>
+
+#include "mpso/mpso.hpp"
+#include "mpso_port/format.h"
+#include "mpso_port/platform.h"
+
+namespace {
+
+using Grid = mpso::OccupancyGrid<25, 25, 25>;
+using Planner = mpso::Planner<Grid, 10, 8>;
+
+Grid g_grid;
+Grid g_reached;
+Planner g_planner;
+
+struct Fnv {
+  std::uint64_t h = 14695981039346656037ULL;
+  void byte(std::uint8_t b) {
+    h ^= b;
+    h *= 1099511628211ULL;
+  }
+  void u32(std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) byte(static_cast<std::uint8_t>(v >> (8 * i)));
+  }
+  void f32(float v) { u32(fmt_float_bits(v)); }
+};
+
+void print(const char* s) { platform_write(s); }
+void print_kv(const char* key, std::uint64_t v) {
+  print(" ");
+  print(key);
+  print("=");
+  print_u64(v);
+}
+void print_hex32(const char* key, std::uint32_t v) {
+  char buf[MPSO_FMT_BUFFER];
+  fmt_hex32(buf, v);
+  print(" ");
+  print(key);
+  print("=");
+  print(buf);
+}
+
+// A world: extent, start, goal and boxes, built into g_grid by `build`.
+struct World {
+  const char* name;
+  mpso::Cell extent;
+  mpso::Cell start;
+  mpso::Cell goal;
+  void (*build)(Grid&);
+};
+
+void build_paper1(Grid& g) { mpso::load_environment(mpso::kPaperEnv1, g); }
+void build_paper2(Grid& g) { mpso::load_environment(mpso::kPaperEnv2, g); }
+void build_paper2_inflated(Grid& g) {
+  mpso::load_environment(mpso::kPaperEnv2, g);
+  g.inflate(1);
+}
+void build_empty(Grid& g) { g.reset(25, 25, 25); }
+// Random cuboids from a fixed integer generator (identical everywhere).
+void build_random_boxes(Grid& g) {
+  g.reset(25, 25, 25);
+  mpso::Xorshift32 rng(20240613U);
+  for (int i = 0; i < 14; ++i) {
+    const auto x = static_cast<std::int32_t>(rng.below(22U));
+    const auto y = static_cast<std::int32_t>(rng.below(22U));
+    const auto z = static_cast<std::int32_t>(rng.below(18U));
+    const auto w = static_cast<std::int32_t>(1U + rng.below(5U));
+    const auto d = static_cast<std::int32_t>(1U + rng.below(5U));
+    const auto h = static_cast<std::int32_t>(2U + rng.below(8U));
+    g.fill_box(mpso::CellBox{{x, y, z}, {x + w, y + d, z + h}});
+  }
+  g.fill_box(mpso::CellBox{{0, 0, 0}, {3, 3, 3}}, false);        // keep start free
+  g.fill_box(mpso::CellBox{{21, 21, 21}, {24, 24, 24}}, false);  // and goal
+}
+// A wall across a non-cubic extent with one window.
+void build_wall(Grid& g) {
+  g.reset(24, 16, 12);
+  g.fill_box(mpso::CellBox{{11, 0, 0}, {12, 15, 11}});
+  g.fill_box(mpso::CellBox{{11, 11, 7}, {12, 13, 9}}, false);
+}
+// The goal sealed in a box: unreachable, the planner must say so the same way everywhere.
+void build_sealed(Grid& g) {
+  g.reset(25, 25, 25);
+  g.fill_box(mpso::CellBox{{18, 18, 18}, {24, 24, 24}});
+  g.fill_box(mpso::CellBox{{19, 19, 19}, {23, 23, 23}}, false);
+}
+
+constexpr World kWorlds[] = {
+    {"paper-env1", {25, 25, 25}, {2, 2, 2}, {23, 23, 23}, build_paper1},
+    {"paper-env2", {25, 25, 25}, {2, 2, 2}, {23, 23, 23}, build_paper2},
+    {"paper-env2-inflated", {25, 25, 25}, {2, 2, 2}, {23, 23, 23}, build_paper2_inflated},
+    {"empty", {25, 25, 25}, {1, 1, 1}, {23, 20, 17}, build_empty},
+    {"random-boxes", {25, 25, 25}, {1, 1, 1}, {23, 23, 23}, build_random_boxes},
+    {"wall-window", {24, 16, 12}, {2, 8, 5}, {21, 3, 6}, build_wall},
+    {"sealed-goal", {25, 25, 25}, {2, 2, 2}, {21, 21, 21}, build_sealed},
+};
+
+struct Preset {
+  const char* name;
+  mpso::Params params;
+};
+constexpr Preset kPresets[] = {
+    {"paper", mpso::paper_preset()},
+    {"tuned", mpso::tuned_preset()},
+};
+constexpr std::uint32_t kSeeds[] = {1U, 7U, 0xC0FFEEU};
+
+std::uint64_t run_case(const World& w, const Preset& p, std::uint32_t seed, std::uint32_t budget) {
+  // Incremental stepping with a small budget must give what one call gives.
+  mpso::Status s = g_planner.start(g_grid, w.start, w.goal, p.params, seed);
+  if (s == mpso::Status::kOk) {
+    do {
+      s = g_planner.step(budget);
+    } while (s == mpso::Status::kRunning);
+  }
+  const mpso::Progress pr = g_planner.progress();
+  Fnv f;
+  f.u32(static_cast<std::uint32_t>(s));
+  f.u32(pr.iteration);
+  f.u32(pr.evaluations);
+  f.u32(static_cast<std::uint32_t>(pr.stop_reason));
+  f.u32(pr.best.blocked_cells);
+  f.f32(pr.best.length);
+  const int n = g_planner.best_point_count();
+  f.u32(static_cast<std::uint32_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const mpso::Vec3 q = g_planner.best_point(i);
+    f.f32(q.x());
+    f.f32(q.y());
+    f.f32(q.z());
+  }
+  print("case ");
+  print(w.name);
+  print(" ");
+  print(p.name);
+  print_kv("seed", seed);
+  print_kv("budget", budget);
+  print(" status=");
+  print(mpso::status_name(s));
+  print_kv("iterations", pr.iteration);
+  print_kv("evaluations", pr.evaluations);
+  print_kv("blocked", pr.best.blocked_cells);
+  print_hex32("length", fmt_float_bits(pr.best.length));
+  print_kv("points", static_cast<std::uint64_t>(n));
+  print(" fnv=");
+  print_hex64(f.h);
+  print("\n");
+  return f.h;
+}
+
+}  // namespace
+
+int main() {
+  platform_setup();
+  Fnv all;
+  unsigned cases = 0;
+  for (const World& w : kWorlds) {
+    w.build(g_grid);
+    const mpso::Status reach = mpso::check_reachable(g_grid, w.start, w.goal, g_reached);
+    print("world ");
+    print(w.name);
+    print_kv("occupied", g_grid.occupied_count());
+    print(" reachable=");
+    print(mpso::status_name(reach));
+    print("\n");
+    all.u32(static_cast<std::uint32_t>(reach));
+    for (const Preset& p : kPresets) {
+      for (std::uint32_t seed : kSeeds) {
+        const std::uint32_t budget = (seed & 1U) != 0U ? UINT32_MAX : 13U;
+        const std::uint64_t h = run_case(w, p, seed, budget);
+        all.u32(static_cast<std::uint32_t>(h));
+        all.u32(static_cast<std::uint32_t>(h >> 32U));
+        ++cases;
+      }
+    }
+  }
+  print("digest");
+  print_kv("cases", cases);
+  print(" fnv=");
+  print_hex64(all.h);
+  print("\n");
+  return 0;
+}
