@@ -55,6 +55,9 @@ cli_test(bad_two_scenarios --expect 2 --one-line-error -- ${PLAN} ${ENV1} ${ENV1
 cli_test(bad_missing_file --expect 2 --one-line-error -- ${PLAN} ${WORK}/does-not-exist.json)
 cli_test(bad_scen_without_index --expect 2 --one-line-error -- ${PLAN} ${ENV1} --scen x.3dscen)
 cli_test(bad_start_blocked_by_clearance --expect 2 --one-line-error -- ${PLAN} ${DATA}/near_wall.json --clearance 2)
+cli_test(bad_clearance_too_large --expect 2 --one-line-error -- ${PLAN} ${ENV1} --clearance 64)
+cli_test(bad_directory --expect 2 --one-line-error -- ${PLAN} ${SCEN})
+cli_test(bad_svg_unwritable --expect 2 --one-line-error -- ${PLAN} ${ENV1} --svg ${WORK}/no/such/dir/x.svg)
 cli_test(help --expect 0 -- ${PLAN} --help)
 
 # --- no path: exit 3 --------------------------------------------------------

@@ -129,6 +129,7 @@ int run(int argc, char** argv) {
   const bool searched = st == mpso::Status::kOk || st == mpso::Status::kNoPathFound || st == mpso::Status::kUnreachable;
   if (!searched) {
     std::string m = mpso::status_message(st);
+    if (!outcome.detail.empty()) m += ": " + outcome.detail;
     if (opt.clearance > 0 && (st == mpso::Status::kStartBlocked || st == mpso::Status::kGoalBlocked)) {
       m += " (after inflating obstacles by --clearance " + std::to_string(opt.clearance) + ")";
     }

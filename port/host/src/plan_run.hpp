@@ -34,6 +34,7 @@ struct RunOutcome {
   double plan_ms = 0.0;   // planner start + search
   double reach_ms = 0.0;  // reachability proof
   std::string capacity;   // "25x25x25", ...
+  std::string detail;     // what a bad-input status refers to, when the status alone does not say
 };
 
 template <int NX, int NY, int NZ>
@@ -67,7 +68,10 @@ RunOutcome run_on(const RunRequest& req) {
   if (out.status != mpso::Status::kOk) return out;
   if (req.clearance > 0) {
     out.status = ws.grid.inflate(req.clearance);
-    if (out.status != mpso::Status::kOk) return out;
+    if (out.status != mpso::Status::kOk) {
+      out.detail = "--clearance " + std::to_string(req.clearance) + " is more than this grid's capacity allows";
+      return out;
+    }
   }
   // The planner would report these too; checking first keeps the proof below
   // from running on an input that is wrong anyway.

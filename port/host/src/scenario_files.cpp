@@ -2,6 +2,8 @@
 // benchmark (.3dmap: "voxel X Y Z" then one "x y z" line per blocked voxel;
 // .3dscen: "version 1", the map name, then "sx sy sz gx gy gz optimal ratio").
 #include <cstdio>
+#include <filesystem>
+#include <system_error>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -16,6 +18,8 @@ bool ends_with(const std::string& s, const std::string& tail) {
 }
 
 std::string read_text(const std::string& path, std::string& out) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return path + " is a directory, not a scenario file";
   std::ifstream in(path, std::ios::binary);
   if (!in) return "cannot open " + path;
   std::ostringstream ss;
@@ -41,6 +45,8 @@ bool parse_ints(const std::string& line, long long* v, int count) {
 }
 
 std::string load_3dmap(const std::string& path, Scenario& out) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return path + " is a directory, not a map file";
   std::ifstream in(path);
   if (!in) return "cannot open " + path;
   std::string line;
