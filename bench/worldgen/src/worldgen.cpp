@@ -29,13 +29,27 @@ bool footprint_near(const CellBox& b, const Cell& c, int margin) {
   return c.x >= b.min.x - margin && c.x <= b.max.x + margin && c.y >= b.min.y - margin && c.y <= b.max.y + margin;
 }
 
+// Largest building side: footprints grow with the city, as in Fig. 1.
+int max_side(int edge) { return edge / 6 + 2; }
+
+// Buildings for a city of `area` ground cells: the summed footprints are
+// kDensity times the area (so about 1 - e^-0.55 = 42% of the ground is built
+// over, at every edge), which blocks the straight line yet leaves streets.
+int city_count(int edge, int area) {
+  constexpr double kDensity = 0.55;
+  const int m = max_side(edge);
+  double mean_footprint = 0.0;  // sides are uniform in [2, m]
+  for (int side = 2; side <= m; ++side) mean_footprint += static_cast<double>(side * side);
+  mean_footprint /= static_cast<double>(m - 1);
+  return static_cast<int>(kDensity * static_cast<double>(area) / mean_footprint) + 3;
+}
+
 // Buildings on the ground between x = lo and x = hi; none stands on or next to
 // the columns of the cells in `keep_free`, and none reaches the top layer.
 void add_city(Scenario& s, mpso::Xorshift32& rng, int lo, int hi, int count, const Cell* keep_free, int n_keep) {
   const int edge = s.extent[0];
-  const int max_side = edge / 6 + 2;
   for (int tries = 0, placed = 0; placed < count && tries < count * 20; ++tries) {
-    const int side = pick(rng, 2, max_side);
+    const int side = pick(rng, 2, max_side(edge));
     const int x0 = pick(rng, lo, hi - side + 1);
     const int y0 = pick(rng, 1, edge - 1 - side);
     const int height = pick(rng, edge / 5, (edge * 4) / 5);
@@ -58,10 +72,7 @@ Scenario generate_urban(int edge_in, std::uint32_t seed) {
   s.start = Cell{1, pick(rng, 1, edge - 2), 1};
   s.goal = Cell{edge - 2, pick(rng, 1, edge - 2), pick(rng, 1, edge / 3)};
   const Cell keep[2] = {s.start, s.goal};
-  // About one building per 30 ground cells of the city area: dense enough
-  // that the straight line is blocked, sparse enough to see between them.
-  const int count = (edge - 6) * (edge - 2) / 30 + 3;
-  add_city(s, rng, 3, edge - 4, count, keep, 2);
+  add_city(s, rng, 3, edge - 4, city_count(edge, (edge - 6) * (edge - 2)), keep, 2);
   return s;
 }
 
@@ -97,7 +108,7 @@ Scenario generate_sealed(int edge_in, std::uint32_t seed) {
   s.start = Cell{1, pick(rng, 1, edge - 2), 1};
   s.goal = Cell{pick(rng, (2 * edge) / 3, edge - 2 - r), pick(rng, r + 1, edge - 2 - r), pick(rng, r + 1, edge - 2 - r)};
   const Cell keep[1] = {s.start};
-  add_city(s, rng, 3, edge / 2, (edge / 2) * (edge - 2) / 40 + 2, keep, 1);
+  add_city(s, rng, 3, edge / 2, city_count(edge, (edge / 2 - 3) * (edge - 2)), keep, 1);
   const Cell g = s.goal;
   const int x0 = g.x - r, x1 = g.x + r, y0 = g.y - r, y1 = g.y + r, z0 = g.z - r, z1 = g.z + r;
   // Six faces: floor and roof whole, then the four sides between them.

@@ -45,9 +45,15 @@ float straight_line(const mpso_host::Scenario& s) {
   return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
-const char* stop_text(const mpso_host::RunOutcome& o, const mpso::Params& p) {
-  if (o.result.iterations >= p.max_iterations) return "iteration limit";
-  return "converged";
+const char* stop_text(mpso::StopReason why) {
+  switch (why) {
+    case mpso::StopReason::kConverged: return "converged: error factor";
+    case mpso::StopReason::kIterationLimit: return "iteration limit";
+    case mpso::StopReason::kEvaluationLimit: return "evaluation limit";
+    case mpso::StopReason::kProvenUnreachable: return "proven unreachable";
+    case mpso::StopReason::kNone: break;
+  }
+  return "not finished";
 }
 
 void print_summary(const mpso_host::CliOptions& opt, const mpso_host::Scenario& s, const mpso::Params& p,
@@ -67,7 +73,7 @@ void print_summary(const mpso_host::CliOptions& opt, const mpso_host::Scenario& 
     std::printf("length      - (straight line %s)\n", format_float(line).c_str());
   }
   if (o.status != mpso::Status::kUnreachable) {
-    std::printf("iterations  %u (%s), evaluations %u\n", o.result.iterations, stop_text(o, p), o.result.evaluations);
+    std::printf("iterations  %u (%s), evaluations %u\n", o.result.iterations, stop_text(o.stop), o.result.evaluations);
   }
   std::printf("time        %.2f ms planning, %.2f ms reachability proof\n", o.plan_ms, o.reach_ms);
   if (!o.result.waypoints.empty()) {

@@ -35,6 +35,7 @@ struct RunOutcome {
   double reach_ms = 0.0;  // reachability proof
   std::string capacity;   // "25x25x25", ...
   std::string detail;     // what a bad-input status refers to, when the status alone does not say
+  mpso::StopReason stop = mpso::StopReason::kNone;
 };
 
 template <int NX, int NY, int NZ>
@@ -109,6 +110,7 @@ RunOutcome run_on(const RunRequest& req) {
   out.status = st;
   const mpso::Progress p = planner.progress();
   out.result.iterations = p.iteration;
+  out.stop = p.stop_reason;
   out.result.evaluations = p.evaluations;
   if (st == mpso::Status::kOk) {
     out.result.length = p.best.length;
