@@ -114,6 +114,9 @@ if(EXISTS ${MPSO_FRONTEND_MOVINGAI_DIR}/A1.3dmap)
   cli_test(bad_movingai_without_scen --expect 2 --one-line-error -- ${PLAN} ${A1})
   cli_test(bad_movingai_index_past_end --expect 2 --one-line-error
     -- ${PLAN} ${A1} --scen ${A1}.3dscen --index 10000)
+  # One real plan on the 896x390x255 map (static grids of 11 MB each), checked independently.
+  cli_test(path_movingai_a1_row1 --expect 0 --validate ${CHECK} ${A1}:${A1}.3dscen:1 1
+    -- ${PLAN} ${A1} --scen ${A1}.3dscen --index 1 --json)
 endif()
 
 # --- the validator itself must reject what is wrong --------------------------

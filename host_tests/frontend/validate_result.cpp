@@ -1,4 +1,5 @@
 // validate_result SCENARIO.json RESULT.json [--seed S]
+// validate_result MAP.3dmap:SCEN.3dscen:INDEX RESULT.json [--seed S]
 //
 // Independent check of one mpso-plan --json result. It reads the scenario with
 // its own few lines of JSON handling and its own occupancy array (no
@@ -67,7 +68,40 @@ void triple(const json& j, int out[3]) {
   for (std::size_t i = 0; i < 3; ++i) out[i] = j.at(i).get<int>();
 }
 
+// Moving AI: "MAP.3dmap:SCEN.3dscen:INDEX" names a map and one scenario row.
+World load_movingai(const std::string& spec) {
+  const std::size_t a = spec.find(':'), b = spec.rfind(':');
+  if (a == std::string::npos || a == b) fail("expected MAP.3dmap:SCEN.3dscen:INDEX, got " + spec);
+  const std::string map = spec.substr(0, a), scen = spec.substr(a + 1, b - a - 1);
+  const long index = std::stol(spec.substr(b + 1));
+  std::ifstream in(map);
+  std::string tag;
+  World w;
+  if (!(in >> tag >> w.extent[0] >> w.extent[1] >> w.extent[2]) || tag != "voxel") fail("bad map header in " + map);
+  w.occupied.assign(static_cast<std::size_t>(w.extent[0]) * static_cast<std::size_t>(w.extent[1]) *
+                        static_cast<std::size_t>(w.extent[2]),
+                    0);
+  int x = 0, y = 0, z = 0;
+  while (in >> x >> y >> z) {
+    w.occupied[(static_cast<std::size_t>(z) * static_cast<std::size_t>(w.extent[1]) + static_cast<std::size_t>(y)) *
+                   static_cast<std::size_t>(w.extent[0]) +
+               static_cast<std::size_t>(x)] = 1;
+  }
+  std::ifstream sc(scen);
+  std::string line;
+  std::getline(sc, line);
+  std::getline(sc, line);
+  for (long row = 0; std::getline(sc, line); ++row) {
+    if (row != index) continue;
+    std::istringstream ls(line);
+    if (!(ls >> w.start[0] >> w.start[1] >> w.start[2] >> w.goal[0] >> w.goal[1] >> w.goal[2])) fail("bad scenario row");
+    return w;
+  }
+  fail("no row " + std::to_string(index) + " in " + scen);
+}
+
 World load_world(const std::string& path) {
+  if (path.find(".3dmap:") != std::string::npos) return load_movingai(path);
   const json j = read_json(path);
   World w;
   triple(j.at("grid"), w.extent);
