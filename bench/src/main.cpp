@@ -61,6 +61,9 @@ struct Config {
   int scaling = 2;
   int repeats = 3;
   std::vector<double> budgets_ms{1.0, 10.0, 100.0};
+  // The guide fallback's wave sweeps the whole extent once per layer: on the 89 M
+  // cells of Moving AI A1 one plan takes minutes, so scratch is lent only up to here.
+  double guide_max_cells = 16777216.0;
   std::string families = "paper,urban,walls,sealed,movingai,scaling";
   bool has(const std::string& f) const { return ("," + families + ",").find("," + f + ",") != std::string::npos; }
 };
@@ -80,7 +83,7 @@ void usage() {
                "                  [--walls-max-edge E] [--sealed-max-edge E]\n"
                "                  [--movingai-stride K] [--movingai-limit N] [--movingai-max-optimal L] [--movingai-dir DIR]\n"
                "                  [--scaling N] [--scaling-sizes 25,...,256] [--budgets 1,10,100] [--no-ompl]\n"
-               "                  [--no-progress]\n");
+               "                  [--guide-max-cells C] [--no-progress]\n");
 }
 
 // --- output ------------------------------------------------------------------
@@ -121,6 +124,7 @@ class Csv {
 Csv g_runs, g_anytime, g_memory;
 int g_violations = 0;
 bool g_expect_path = true;  // of the world being run
+double g_guide_max_cells = 0.0;
 
 void emit(const Row& r) {
   g_runs.row(r.family, r.world, r.edge, r.planner, r.budget_ms, r.returned ? 1 : 0, r.valid ? 1 : 0, r.length, r.theta,
@@ -316,16 +320,34 @@ std::size_t exact_grid_bytes(const G& g) {
   return (static_cast<std::size_t>(e.x) * static_cast<std::size_t>(e.y) * static_cast<std::size_t>(e.z) + 7U) / 8U;
 }
 
+// The presets, and exact-fit planner capacities for them.
+constexpr mpso::Params kTuned = mpso::tuned_preset();
+constexpr mpso::Params kPaper = mpso::paper_preset();
+constexpr mpso::Params kPlain = mpso::plain_pso_preset();
+
 template <class G>
+typename mpso::GuideScratch<G>& guide_scratch() {
+  static mpso::GuideScratch<G> s;  // static storage, as on a target
+  return s;
+}
+
+// Runs one preset; a planner of exactly the preset's capacity (particles,
+// waypoints) is used, so sizeof() is the footprint a target would compile.
+template <class G, int NP, int NW>
 MpsoTrace run_mpso(const World& w, const G& cg, const std::string& name, const mpso::Params& params,
                    std::uint32_t seed, int repeats, const Refs& refs, int edge, bool traced) {
-  using P = mpso::Planner<G, 10, 8>;
+  using P = mpso::Planner<G, NP, NW>;
   static P planner;  // static storage: the planner is large for the stack on small targets, as on the host
+  // The guide-route fallback needs two scratch bit grids; only lent when the preset uses it.
+  const mpso::Cell e = cg.extent();
+  const bool lend = params.guide_after != 0U &&
+                    static_cast<double>(e.x) * static_cast<double>(e.y) * static_cast<double>(e.z) <= g_guide_max_cells;
+  typename P::Scratch* scratch = lend ? &guide_scratch<G>() : nullptr;
   std::vector<double> times;
   mpso::Status st = mpso::Status::kNotStarted;
   for (int k = 0; k < repeats; ++k) {
     const auto t0 = Clock::now();
-    st = planner.plan(cg, w.start, w.goal, params, seed);
+    st = planner.plan(cg, w.start, w.goal, params, seed, scratch);
     times.push_back(ms_since(t0));
     if (times.back() > kLongRunMs) break;
   }
@@ -346,7 +368,7 @@ MpsoTrace run_mpso(const World& w, const G& cg, const std::string& name, const m
   r.optimum = w.listed_optimum;
   r.evals = pr.evaluations;
   r.time_ms = median(times);
-  r.mem_bytes = sizeof(P) + exact_grid_bytes(cg);
+  r.mem_bytes = sizeof(P) + exact_grid_bytes(cg) * (scratch != nullptr ? 3U : 1U);  // grid (+ 2 scratch grids)
   r.mem_kind = "static";
   r.iterations = pr.iteration;
   r.stop = stop_name(pr.stop_reason);
@@ -355,7 +377,7 @@ MpsoTrace run_mpso(const World& w, const G& cg, const std::string& name, const m
   MpsoTrace trace;
   if (!traced) return trace;
   // The same run again, one evaluation per step, timing each improvement.
-  if (planner.start(cg, w.start, w.goal, params, seed) != mpso::Status::kOk) return trace;
+  if (planner.start(cg, w.start, w.goal, params, seed, scratch) != mpso::Status::kOk) return trace;
   const auto t0 = Clock::now();
   float last = INFINITY;
   while (planner.step(1) == mpso::Status::kRunning) {
@@ -385,10 +407,13 @@ void run_world(const World& w, const mb::BitGrid& bg, const G& cg, const Config&
   if (plan.refs) refs = run_grid_refs(w, bg, cg, cfg.repeats, edge);
   MpsoTrace tuned, paper;
   if (plan.mpso) {
-    tuned = run_mpso(w, cg, "mpso-tuned", mpso::tuned_preset(), seed, cfg.repeats, refs, edge, plan.anytime);
-    paper = run_mpso(w, cg, "mpso-paper", mpso::paper_preset(), seed, cfg.repeats, refs, edge, plan.anytime);
+    tuned = run_mpso<G, kTuned.particles, kTuned.waypoints>(w, cg, "mpso-tuned", kTuned, seed, cfg.repeats, refs, edge,
+                                                           plan.anytime);
+    paper = run_mpso<G, kPaper.particles, kPaper.waypoints>(w, cg, "mpso-paper", kPaper, seed, cfg.repeats, refs, edge,
+                                                           plan.anytime);
   }
-  if (plan.plain) run_mpso(w, cg, "pso-plain", mpso::plain_pso_preset(), seed, cfg.repeats, refs, edge, false);
+  if (plan.plain)
+    run_mpso<G, kPlain.particles, kPlain.waypoints>(w, cg, "pso-plain", kPlain, seed, cfg.repeats, refs, edge, false);
   double ompl_best = 0.0;
   std::string ompl_best_name = "none";
 #if MPSO_BENCH_HAVE_OMPL
@@ -456,10 +481,12 @@ void run_world(const World& w, const mb::BitGrid& bg, const G& cg, const Config&
     };
     measure("astar", [&] { (void)mb::astar(bg, w.start, w.goal); }, 0);
     measure("thetastar", [&] { (void)mb::theta_star(bg, w.start, w.goal); }, 0);
+    using PT = mpso::Planner<G, kTuned.particles, kTuned.waypoints>;
+    const bool lend = static_cast<double>(exact_grid_bytes(cg)) * 8.0 <= g_guide_max_cells;
     measure("mpso-tuned", [&] {
-      static mpso::Planner<G, 10, 8> p;
-      (void)p.plan(cg, w.start, w.goal, mpso::tuned_preset(), seed);
-    }, sizeof(mpso::Planner<G, 10, 8>) + exact_grid_bytes(cg));
+      static PT p;
+      (void)p.plan(cg, w.start, w.goal, kTuned, seed, lend ? &guide_scratch<G>() : nullptr);
+    }, sizeof(PT) + exact_grid_bytes(cg) * (lend ? 3U : 1U));
 #if MPSO_BENCH_HAVE_OMPL
     if (cfg.ompl)
       for (const mb::OmplPlanner p : mb::kOmplPlanners)
@@ -592,6 +619,7 @@ int main(int argc, char** argv) {
 #else
   cfg.ompl = false;
 #endif
+  g_guide_max_cells = cfg.guide_max_cells;
   std::string mk = "mkdir -p '" + cfg.out + "'";
   if (std::system(mk.c_str()) != 0) return 2;
   g_runs.open(cfg.out + "/runs.csv",
