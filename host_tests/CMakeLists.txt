@@ -52,6 +52,17 @@ add_test(NAME unity_reporter_output
           -DPROGRAM=$<TARGET_FILE:mpso_unity_reporter_test>
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_unity_output.cmake)
 
+# The C interface, from a C program (core/c_api), on the host and every target.
+if(TARGET mpso_c_api_test)
+  add_test(NAME c_api COMMAND mpso_c_api_test)
+  if(MPSO_PLATFORM STREQUAL "cortex-m")
+    # Like the firmware, a C program using the API links no allocator at all.
+    add_test(NAME c_api_no_allocator
+      COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:mpso_c_api_test>
+              -P ${PROJECT_SOURCE_DIR}/port/firmware/check_no_allocator_elf.cmake)
+  endif()
+endif()
+
 # The core builds without exceptions and RTTI, and references no allocator:
 # compile one translation unit that instantiates the whole planner that way
 # and read its undefined symbols.

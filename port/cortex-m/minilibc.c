@@ -9,6 +9,7 @@ void* memmove(void* dst, const void* src, size_t n);
 void* memset(void* dst, int c, size_t n);
 int memcmp(const void* a, const void* b, size_t n);
 size_t strlen(const char* s);
+int strcmp(const char* a, const char* b);
 
 /* Byte loops on volatile pointers: GCC must not turn them back into calls to
  * the functions they implement. */
@@ -48,6 +49,14 @@ size_t strlen(const char* s) {
   const volatile char* p = s;
   while (*p != '\0') ++p;
   return (size_t)(p - s);
+}
+
+int strcmp(const char* a, const char* b) {
+  while (*a != '\0' && *a == *b) {
+    ++a;
+    ++b;
+  }
+  return (int)(unsigned char)*a - (int)(unsigned char)*b;
 }
 
 #if !defined(__ARM_FP)

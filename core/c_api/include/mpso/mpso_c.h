@@ -1,0 +1,144 @@
+/* C interface of the MPSO planner for flight software written in C.
+ *
+ * Fixed-size, statically allocated instances: MPSO_C_INSTANCES planners, each
+ * with its own occupancy grid of capacity MPSO_C_GRID^3 cells, a scratch grid
+ * for the reachability proof, MPSO_C_MAX_PARTICLES particles of
+ * MPSO_C_MAX_WAYPOINTS waypoints. No heap, no exceptions, and no static
+ * constructors (an instance is built in place on first use, so C start-up
+ * code without C++ init arrays works). Not thread-safe: one task owns one
+ * instance, and the first mpso_get_instance() of each index must not race. Every function returns an mpso_status (or a value documented
+ * with it); mpso_status_message() has a one-line text for each.
+ *
+ * Flow: mpso_instance(i) -> mpso_grid_reset/fill_box/set (or
+ * mpso_grid_load_paper) -> mpso_start -> mpso_step(budget) until it returns
+ * something other than MPSO_RUNNING (or mpso_plan for both). The best path
+ * so far is readable at any time with mpso_best_point(). Changing the grid
+ * of a started instance stops it (MPSO_NOT_STARTED until the next start). */
+#ifndef MPSO_C_H
+#define MPSO_C_H
+
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define MPSO_C_GRID 25          /* grid capacity per axis, cells */
+#define MPSO_C_MAX_PARTICLES 10
+#define MPSO_C_MAX_WAYPOINTS 8  /* intermediate waypoints; a path has up to 10 points */
+#define MPSO_C_MAX_PATH_POINTS (MPSO_C_MAX_WAYPOINTS + 2)
+#define MPSO_C_INSTANCES 2
+
+/* Same values as mpso::Status. */
+typedef enum mpso_status {
+  MPSO_OK = 0,              /* a collision-free path is available */
+  MPSO_RUNNING = 1,         /* mpso_step: the search goes on, call again */
+  MPSO_INVALID_EXTENT = 2,  /* grid extent is zero or larger than MPSO_C_GRID */
+  MPSO_START_OUTSIDE_GRID = 3,
+  MPSO_GOAL_OUTSIDE_GRID = 4,
+  MPSO_START_BLOCKED = 5,
+  MPSO_GOAL_BLOCKED = 6,
+  MPSO_START_EQUALS_GOAL = 7,
+  MPSO_INVALID_PARAMETER = 8, /* also: a NULL pointer or a bad index */
+  MPSO_NOT_STARTED = 9,
+  MPSO_UNREACHABLE = 10,    /* proven: no free route joins start and goal */
+  MPSO_NO_PATH_FOUND = 11,  /* the search ended without a collision-free path */
+  MPSO_STATUS_COUNT = 12
+} mpso_status;
+
+typedef enum mpso_stop_reason {
+  MPSO_STOP_NONE = 0,
+  MPSO_STOP_CONVERGED = 1,
+  MPSO_STOP_ITERATION_LIMIT = 2,
+  MPSO_STOP_EVALUATION_LIMIT = 3,
+  MPSO_STOP_PROVEN_UNREACHABLE = 4
+} mpso_stop_reason;
+
+typedef struct mpso_cell {
+  int32_t x, y, z;
+} mpso_cell;
+
+typedef struct mpso_box { /* inclusive */
+  mpso_cell min, max;
+} mpso_box;
+
+typedef struct mpso_point { /* cell units; cell (x, y, z) is centred on (x, y, z) */
+  float x, y, z;
+} mpso_point;
+
+/* Search parameters: the fields of mpso::Params (see params.hpp). */
+typedef struct mpso_params {
+  uint16_t particles;        /* 1..MPSO_C_MAX_PARTICLES */
+  uint16_t waypoints;        /* 1..MPSO_C_MAX_WAYPOINTS */
+  float inertia;
+  float inertia_improved;
+  float c1;
+  float c2;
+  float max_speed;
+  uint16_t max_iterations;
+  uint16_t stall_iterations;
+  float error_factor;
+  uint8_t repair_radius;
+  uint8_t adaptive_inertia;       /* 0 or 1 */
+  uint8_t stop_on_error_factor;   /* 0 or 1 */
+  uint8_t straight_line_particle; /* 0 or 1 */
+  uint8_t refine_gbest;           /* 0 or 1 */
+  uint32_t max_evaluations;       /* 0 = no cap beyond max_iterations */
+  uint16_t guide_after;           /* 0 = never */
+} mpso_params;
+
+typedef struct mpso_progress {
+  mpso_status status;       /* MPSO_RUNNING while the search goes on */
+  uint16_t iteration;       /* completed swarm iterations */
+  uint32_t evaluations;     /* fitness evaluations so far */
+  uint32_t blocked_cells;   /* of the best path so far; 0 = collision-free */
+  float length;             /* of the best path so far, cells */
+  mpso_stop_reason stop_reason;
+} mpso_progress;
+
+typedef struct mpso_instance mpso_instance; /* opaque, statically allocated */
+
+/* Instance `index` (0..MPSO_C_INSTANCES-1), or NULL. Its grid starts empty
+ * with the full capacity as extent. */
+mpso_instance* mpso_get_instance(unsigned index);
+
+/* Presets: the paper's parameters, and the project's tuned default. */
+void mpso_params_paper(mpso_params* out);
+void mpso_params_tuned(mpso_params* out);
+
+/* Grid editing (stops a started search). */
+mpso_status mpso_grid_reset(mpso_instance* inst, int32_t ex, int32_t ey, int32_t ez);
+mpso_status mpso_grid_set(mpso_instance* inst, mpso_cell cell, int occupied);
+mpso_status mpso_grid_fill_box(mpso_instance* inst, const mpso_box* box, int occupied);
+mpso_status mpso_grid_inflate(mpso_instance* inst, int clearance);
+/* Loads the paper's environment 1 or 2 and returns its start and goal. */
+mpso_status mpso_grid_load_paper(mpso_instance* inst, int which, mpso_cell* start, mpso_cell* goal);
+/* 1 when the cell is occupied or outside the extent, 0 when free, -1 for NULL. */
+int mpso_grid_blocked(const mpso_instance* inst, mpso_cell cell);
+
+/* MPSO_OK when a free route exists, MPSO_UNREACHABLE when proven not. */
+mpso_status mpso_check_reachable(mpso_instance* inst, mpso_cell start, mpso_cell goal);
+
+/* Validates and sets up the search; no evaluation happens yet. */
+mpso_status mpso_start(mpso_instance* inst, mpso_cell start, mpso_cell goal, const mpso_params* params,
+                       uint32_t seed);
+/* At most `budget` (>= 1) fitness evaluations of work, then MPSO_RUNNING or the
+ * final status. `progress` may be NULL. */
+mpso_status mpso_step(mpso_instance* inst, uint32_t budget, mpso_progress* progress);
+/* mpso_start and mpso_step to the end. */
+mpso_status mpso_plan(mpso_instance* inst, mpso_cell start, mpso_cell goal, const mpso_params* params,
+                      uint32_t seed, mpso_progress* progress);
+mpso_status mpso_get_progress(const mpso_instance* inst, mpso_progress* progress);
+
+/* Best path so far: point 0 is the start, point count-1 the goal. */
+int mpso_best_point_count(const mpso_instance* inst);
+mpso_status mpso_best_point(const mpso_instance* inst, int index, mpso_point* out);
+
+const char* mpso_status_message(mpso_status status); /* never NULL */
+const char* mpso_status_name(mpso_status status);    /* short name, never NULL */
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* MPSO_C_H */

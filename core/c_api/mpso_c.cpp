@@ -1,0 +1,223 @@
+// The C interface over fixed-size planner instances (see mpso/mpso_c.h).
+#include "mpso/mpso_c.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <new>
+
+#include "mpso/mpso.hpp"
+
+namespace {
+
+using Grid = mpso::OccupancyGrid<MPSO_C_GRID, MPSO_C_GRID, MPSO_C_GRID>;
+using Planner = mpso::Planner<Grid, MPSO_C_MAX_PARTICLES, MPSO_C_MAX_WAYPOINTS>;
+
+static_assert(static_cast<int>(MPSO_STATUS_COUNT) == mpso::kStatusCount, "mpso_status out of step with mpso::Status");
+static_assert(static_cast<int>(MPSO_NO_PATH_FOUND) == static_cast<int>(mpso::Status::kNoPathFound), "status values");
+static_assert(static_cast<int>(MPSO_UNREACHABLE) == static_cast<int>(mpso::Status::kUnreachable), "status values");
+static_assert(static_cast<int>(MPSO_STOP_PROVEN_UNREACHABLE) == static_cast<int>(mpso::StopReason::kProvenUnreachable),
+              "stop reason values");
+
+}  // namespace
+
+struct mpso_instance {
+  Grid grid;
+  Grid scratch;  // reachability proof
+  Planner planner;
+  bool started = false;  // a search over the current grid contents was started
+};
+
+namespace {
+
+// Raw static storage, built in place on first use: no static constructor.
+alignas(mpso_instance) unsigned char g_storage[MPSO_C_INSTANCES][sizeof(mpso_instance)];
+bool g_built[MPSO_C_INSTANCES];
+
+mpso_status to_c(mpso::Status s) { return static_cast<mpso_status>(static_cast<int>(s)); }
+mpso::Cell to_core(const mpso_cell& c) { return mpso::Cell{c.x, c.y, c.z}; }
+mpso_cell to_c(const mpso::Cell& c) { return mpso_cell{c.x, c.y, c.z}; }
+
+mpso::Params to_core(const mpso_params& p) {
+  mpso::Params q = mpso::tuned_preset();  // fields the C struct lacks keep the default
+  q.particles = p.particles;
+  q.waypoints = p.waypoints;
+  q.inertia = p.inertia;
+  q.inertia_improved = p.inertia_improved;
+  q.c1 = p.c1;
+  q.c2 = p.c2;
+  q.max_speed = p.max_speed;
+  q.max_iterations = p.max_iterations;
+  q.stall_iterations = p.stall_iterations;
+  q.error_factor = p.error_factor;
+  q.repair_radius = p.repair_radius;
+  q.adaptive_inertia = p.adaptive_inertia != 0U;
+  q.stop_on_error_factor = p.stop_on_error_factor != 0U;
+  q.straight_line_particle = p.straight_line_particle != 0U;
+  q.refine_gbest = p.refine_gbest != 0U;
+  q.max_evaluations = p.max_evaluations;
+  q.guide_after = p.guide_after;
+  return q;
+}
+
+void to_c(const mpso::Params& q, mpso_params* p) {
+  p->particles = q.particles;
+  p->waypoints = q.waypoints;
+  p->inertia = q.inertia;
+  p->inertia_improved = q.inertia_improved;
+  p->c1 = q.c1;
+  p->c2 = q.c2;
+  p->max_speed = q.max_speed;
+  p->max_iterations = q.max_iterations;
+  p->stall_iterations = q.stall_iterations;
+  p->error_factor = q.error_factor;
+  p->repair_radius = q.repair_radius;
+  p->adaptive_inertia = q.adaptive_inertia ? 1U : 0U;
+  p->stop_on_error_factor = q.stop_on_error_factor ? 1U : 0U;
+  p->straight_line_particle = q.straight_line_particle ? 1U : 0U;
+  p->refine_gbest = q.refine_gbest ? 1U : 0U;
+  p->max_evaluations = q.max_evaluations;
+  p->guide_after = q.guide_after;
+}
+
+void fill_progress(const mpso_instance& inst, mpso_progress* out) {
+  if (out == nullptr) return;
+  const mpso::Progress p = inst.planner.progress();
+  out->status = inst.started ? to_c(p.status) : MPSO_NOT_STARTED;
+  out->iteration = p.iteration;
+  out->evaluations = p.evaluations;
+  out->blocked_cells = p.best.blocked_cells;
+  out->length = p.best.length;
+  out->stop_reason = static_cast<mpso_stop_reason>(static_cast<int>(p.stop_reason));
+}
+
+mpso_status grid_changed(mpso_instance* inst, mpso::Status s) {
+  inst->started = false;
+  return to_c(s);
+}
+
+}  // namespace
+
+extern "C" {
+
+mpso_instance* mpso_get_instance(unsigned index) {
+  if (index >= MPSO_C_INSTANCES) return nullptr;
+  if (!g_built[index]) {
+    new (g_storage[index]) mpso_instance();  // placement new: no allocation
+    g_built[index] = true;
+  }
+  return std::launder(reinterpret_cast<mpso_instance*>(g_storage[index]));
+}
+
+void mpso_params_paper(mpso_params* out) {
+  if (out != nullptr) to_c(mpso::paper_preset(), out);
+}
+void mpso_params_tuned(mpso_params* out) {
+  if (out != nullptr) to_c(mpso::tuned_preset(), out);
+}
+
+mpso_status mpso_grid_reset(mpso_instance* inst, int32_t ex, int32_t ey, int32_t ez) {
+  if (inst == nullptr) return MPSO_INVALID_PARAMETER;
+  return grid_changed(inst, inst->grid.reset(ex, ey, ez));
+}
+
+mpso_status mpso_grid_set(mpso_instance* inst, mpso_cell cell, int occupied) {
+  if (inst == nullptr) return MPSO_INVALID_PARAMETER;
+  if (!inst->grid.contains(to_core(cell))) return MPSO_INVALID_PARAMETER;
+  inst->grid.set(to_core(cell), occupied != 0);
+  return grid_changed(inst, mpso::Status::kOk);
+}
+
+mpso_status mpso_grid_fill_box(mpso_instance* inst, const mpso_box* box, int occupied) {
+  if (inst == nullptr || box == nullptr) return MPSO_INVALID_PARAMETER;
+  inst->grid.fill_box(mpso::CellBox{to_core(box->min), to_core(box->max)}, occupied != 0);
+  return grid_changed(inst, mpso::Status::kOk);
+}
+
+mpso_status mpso_grid_inflate(mpso_instance* inst, int clearance) {
+  if (inst == nullptr) return MPSO_INVALID_PARAMETER;
+  return grid_changed(inst, inst->grid.inflate(clearance));
+}
+
+mpso_status mpso_grid_load_paper(mpso_instance* inst, int which, mpso_cell* start, mpso_cell* goal) {
+  if (inst == nullptr || (which != 1 && which != 2)) return MPSO_INVALID_PARAMETER;
+  const mpso::EnvironmentSpec& env = which == 1 ? mpso::kPaperEnv1 : mpso::kPaperEnv2;
+  const mpso::Status s = mpso::load_environment(env, inst->grid);
+  if (start != nullptr) *start = to_c(env.start);
+  if (goal != nullptr) *goal = to_c(env.goal);
+  return grid_changed(inst, s);
+}
+
+int mpso_grid_blocked(const mpso_instance* inst, mpso_cell cell) {
+  if (inst == nullptr) return -1;
+  return inst->grid.blocked(to_core(cell)) ? 1 : 0;
+}
+
+mpso_status mpso_check_reachable(mpso_instance* inst, mpso_cell start, mpso_cell goal) {
+  if (inst == nullptr) return MPSO_INVALID_PARAMETER;
+  return to_c(mpso::check_reachable(inst->grid, to_core(start), to_core(goal), inst->scratch));
+}
+
+mpso_status mpso_start(mpso_instance* inst, mpso_cell start, mpso_cell goal, const mpso_params* params,
+                       uint32_t seed) {
+  if (inst == nullptr || params == nullptr) return MPSO_INVALID_PARAMETER;
+  const mpso::Status s = inst->planner.start(inst->grid, to_core(start), to_core(goal), to_core(*params), seed);
+  inst->started = s == mpso::Status::kOk;
+  return to_c(s);
+}
+
+mpso_status mpso_step(mpso_instance* inst, uint32_t budget, mpso_progress* progress) {
+  if (inst == nullptr || budget == 0U) return MPSO_INVALID_PARAMETER;
+  if (!inst->started) {
+    fill_progress(*inst, progress);
+    return MPSO_NOT_STARTED;
+  }
+  const mpso::Status s = inst->planner.step(budget);
+  fill_progress(*inst, progress);
+  return to_c(s);
+}
+
+mpso_status mpso_plan(mpso_instance* inst, mpso_cell start, mpso_cell goal, const mpso_params* params,
+                      uint32_t seed, mpso_progress* progress) {
+  mpso_status s = mpso_start(inst, start, goal, params, seed);
+  if (s != MPSO_OK) return s;
+  do {
+    s = mpso_step(inst, UINT32_MAX, progress);
+  } while (s == MPSO_RUNNING);
+  return s;
+}
+
+mpso_status mpso_get_progress(const mpso_instance* inst, mpso_progress* progress) {
+  if (inst == nullptr || progress == nullptr) return MPSO_INVALID_PARAMETER;
+  fill_progress(*inst, progress);
+  return MPSO_OK;
+}
+
+int mpso_best_point_count(const mpso_instance* inst) {
+  if (inst == nullptr || !inst->started) return 0;
+  return inst->planner.best_point_count();
+}
+
+mpso_status mpso_best_point(const mpso_instance* inst, int index, mpso_point* out) {
+  if (inst == nullptr || out == nullptr) return MPSO_INVALID_PARAMETER;
+  if (!inst->started) return MPSO_NOT_STARTED;
+  if (index < 0 || index >= inst->planner.best_point_count()) return MPSO_INVALID_PARAMETER;
+  const mpso::Vec3 p = inst->planner.best_point(index);
+  out->x = p.x();
+  out->y = p.y();
+  out->z = p.z();
+  return MPSO_OK;
+}
+
+const char* mpso_status_message(mpso_status status) {
+  const int v = static_cast<int>(status);
+  if (v < 0 || v >= MPSO_STATUS_COUNT) return "unknown status";
+  return mpso::status_message(static_cast<mpso::Status>(v));
+}
+
+const char* mpso_status_name(mpso_status status) {
+  const int v = static_cast<int>(status);
+  if (v < 0 || v >= MPSO_STATUS_COUNT) return "unknown";
+  return mpso::status_name(static_cast<mpso::Status>(v));
+}
+
+}  // extern "C"

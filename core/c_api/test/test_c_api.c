@@ -1,0 +1,160 @@
+/* The C interface, from C: presets, every error path that C callers meet,
+ * one-shot and incremental planning (same answer to the bit), progress and
+ * bounded steps, grid edits stopping a search, the reachability proof. */
+#include <stdint.h>
+#include <string.h>
+
+#include "mpso/mpso_c.h"
+#include "mpso_port/format.h"
+#include "mpso_port/platform.h"
+
+static unsigned g_checks;
+static unsigned g_failures;
+
+static void check(int ok, const char* what, int line) {
+  ++g_checks;
+  if (ok) return;
+  ++g_failures;
+  platform_write("c_api: FAIL line ");
+  print_u64((uint64_t)line);
+  platform_write(": ");
+  platform_write(what);
+  platform_write("\n");
+}
+#define CHECK(cond) check((cond) ? 1 : 0, #cond, __LINE__)
+
+static int same_bits(float a, float b) { return fmt_float_bits(a) == fmt_float_bits(b); }
+
+static void test_instances_and_messages(void) {
+  CHECK(mpso_get_instance(0) != NULL);
+  CHECK(mpso_get_instance(MPSO_C_INSTANCES - 1) != NULL);
+  CHECK(mpso_get_instance(0) != mpso_get_instance(1));
+  CHECK(mpso_get_instance(MPSO_C_INSTANCES) == NULL);
+  for (int s = 0; s < MPSO_STATUS_COUNT; ++s) {
+    CHECK(strcmp(mpso_status_message((mpso_status)s), "unknown status") != 0);
+    CHECK(strcmp(mpso_status_name((mpso_status)s), "unknown") != 0);
+  }
+  CHECK(strcmp(mpso_status_name(MPSO_OK), "ok") == 0);
+  CHECK(strcmp(mpso_status_message(MPSO_STATUS_COUNT), "unknown status") == 0);
+}
+
+static void test_errors(void) {
+  mpso_instance* p = mpso_get_instance(0);
+  mpso_params params;
+  mpso_params_tuned(&params);
+  const mpso_cell a = {2, 2, 2};
+  const mpso_cell b = {20, 20, 20};
+  CHECK(mpso_grid_reset(p, 26, 25, 25) == MPSO_INVALID_EXTENT);
+  CHECK(mpso_grid_reset(p, 25, 25, 25) == MPSO_OK);
+  CHECK(mpso_step(p, 10, NULL) == MPSO_NOT_STARTED);
+  CHECK(mpso_best_point_count(p) == 0);
+  CHECK(mpso_start(p, a, a, &params, 1) == MPSO_START_EQUALS_GOAL);
+  const mpso_cell outside = {25, 0, 0};
+  CHECK(mpso_start(p, outside, b, &params, 1) == MPSO_START_OUTSIDE_GRID);
+  CHECK(mpso_start(p, a, outside, &params, 1) == MPSO_GOAL_OUTSIDE_GRID);
+  CHECK(mpso_grid_set(p, b, 1) == MPSO_OK);
+  CHECK(mpso_grid_blocked(p, b) == 1);
+  CHECK(mpso_start(p, a, b, &params, 1) == MPSO_GOAL_BLOCKED);
+  CHECK(mpso_grid_set(p, b, 0) == MPSO_OK);
+  params.particles = 0;
+  CHECK(mpso_start(p, a, b, &params, 1) == MPSO_INVALID_PARAMETER);
+  params.particles = MPSO_C_MAX_PARTICLES + 1;
+  CHECK(mpso_start(p, a, b, &params, 1) == MPSO_INVALID_PARAMETER);
+  mpso_params_tuned(&params);
+  params.waypoints = MPSO_C_MAX_WAYPOINTS + 1;
+  CHECK(mpso_start(p, a, b, &params, 1) == MPSO_INVALID_PARAMETER);
+  CHECK(mpso_start(NULL, a, b, &params, 1) == MPSO_INVALID_PARAMETER);
+  CHECK(mpso_start(p, a, b, NULL, 1) == MPSO_INVALID_PARAMETER);
+  CHECK(mpso_grid_load_paper(p, 3, NULL, NULL) == MPSO_INVALID_PARAMETER);
+  mpso_params_tuned(&params);
+  CHECK(mpso_start(p, a, b, &params, 1) == MPSO_OK);
+  CHECK(mpso_step(p, 0, NULL) == MPSO_INVALID_PARAMETER);
+}
+
+static void test_plan_and_step(void) {
+  mpso_instance* one = mpso_get_instance(0);
+  mpso_instance* inc = mpso_get_instance(1);
+  mpso_cell s, g;
+  mpso_params params;
+  mpso_params_tuned(&params);
+  CHECK(mpso_grid_load_paper(one, 2, &s, &g) == MPSO_OK);
+  CHECK(mpso_grid_load_paper(inc, 2, &s, &g) == MPSO_OK);
+  CHECK(s.x == 2 && g.z == 23);
+  CHECK(mpso_check_reachable(one, s, g) == MPSO_OK);
+
+  mpso_progress done;
+  CHECK(mpso_plan(one, s, g, &params, 42, &done) == MPSO_OK);
+  CHECK(done.status == MPSO_OK && done.blocked_cells == 0 && done.length > 0.0F);
+  CHECK(mpso_best_point_count(one) == params.waypoints + 2);
+
+  /* The same search in bounded slices: progress never exceeds the budget. */
+  const uint32_t budget = 10;
+  CHECK(mpso_start(inc, s, g, &params, 42) == MPSO_OK);
+  mpso_progress pr;
+  uint32_t before = 0;
+  unsigned slices = 0;
+  mpso_status st;
+  do {
+    st = mpso_step(inc, budget, &pr);
+    CHECK(pr.evaluations - before <= budget);
+    before = pr.evaluations;
+    ++slices;
+    /* The best path so far is always readable. */
+    mpso_point first;
+    CHECK(mpso_best_point(inc, 0, &first) == MPSO_OK && first.x == 2.0F);
+  } while (st == MPSO_RUNNING && slices < 100000U);
+  CHECK(st == MPSO_OK);
+  CHECK(slices > 1U);
+  CHECK(pr.evaluations == done.evaluations && pr.iteration == done.iteration);
+  CHECK(same_bits(pr.length, done.length));
+  const int n = mpso_best_point_count(inc);
+  CHECK(n == mpso_best_point_count(one));
+  for (int i = 0; i < n; ++i) {
+    mpso_point x, y;
+    CHECK(mpso_best_point(one, i, &x) == MPSO_OK && mpso_best_point(inc, i, &y) == MPSO_OK);
+    CHECK(same_bits(x.x, y.x) && same_bits(x.y, y.y) && same_bits(x.z, y.z));
+  }
+  mpso_point end;
+  CHECK(mpso_best_point(one, n - 1, &end) == MPSO_OK && end.x == 23.0F && end.y == 23.0F && end.z == 23.0F);
+  CHECK(mpso_best_point(one, n, &end) == MPSO_INVALID_PARAMETER);
+
+  platform_write("c_api: paper-env2 tuned seed 42: ");
+  print_u64(pr.iteration);
+  platform_write(" iterations, ");
+  print_u64(pr.evaluations);
+  platform_write(" evaluations, ");
+  print_u64(slices);
+  platform_write(" slices of 10\n");
+
+  /* Editing the grid stops the search. */
+  const mpso_cell c = {0, 0, 0};
+  CHECK(mpso_grid_set(inc, c, 1) == MPSO_OK);
+  CHECK(mpso_step(inc, 5, &pr) == MPSO_NOT_STARTED && pr.status == MPSO_NOT_STARTED);
+}
+
+static void test_unreachable(void) {
+  mpso_instance* p = mpso_get_instance(0);
+  CHECK(mpso_grid_reset(p, 25, 25, 25) == MPSO_OK);
+  const mpso_box shell = {{18, 18, 18}, {24, 24, 24}};
+  const mpso_box hollow = {{19, 19, 19}, {23, 23, 23}};
+  CHECK(mpso_grid_fill_box(p, &shell, 1) == MPSO_OK);
+  CHECK(mpso_grid_fill_box(p, &hollow, 0) == MPSO_OK);
+  const mpso_cell s = {2, 2, 2};
+  const mpso_cell g = {21, 21, 21};
+  CHECK(mpso_check_reachable(p, s, g) == MPSO_UNREACHABLE);
+  CHECK(mpso_grid_inflate(p, -1) == MPSO_INVALID_PARAMETER);
+}
+
+int main(void) {
+  platform_setup();
+  test_instances_and_messages();
+  test_errors();
+  test_plan_and_step();
+  test_unreachable();
+  platform_write("c_api: ");
+  print_u64(g_checks);
+  platform_write(" checks, ");
+  print_u64(g_failures);
+  platform_write(g_failures == 0U ? " failures: OK\n" : " failures: FAIL\n");
+  return g_failures == 0U ? 0 : 1;
+}
