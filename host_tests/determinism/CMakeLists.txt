@@ -38,3 +38,14 @@ endif()
 add_test(NAME determinism_matches_host
   COMMAND ${CMAKE_COMMAND} "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DHOST=${host_program}
           -DTARGET=$<TARGET_FILE:mpso_determinism> -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_digests.cmake)
+
+# The comparison can fail: the same program told to perturb one seed of one
+# case must be reported as different (WILL_FAIL). (A build with
+# -ffp-contract=fast was tried as this negative test on the M4F: its 95
+# fused multiply-adds changed no result bit, because every waypoint is
+# rounded onto the 1/256 lattice; the core keeps -ffp-contract=off anyway.)
+add_test(NAME determinism_compare_detects_difference
+  COMMAND ${CMAKE_COMMAND} "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DHOST=${host_program}
+          -DTARGET=$<TARGET_FILE:mpso_determinism> -DTARGET_ARGS=perturb
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_digests.cmake)
+set_tests_properties(determinism_compare_detects_difference PROPERTIES WILL_FAIL TRUE)

@@ -1,9 +1,10 @@
-# Runs the determinism probe on the target (-DTARGET=program, -DEMULATOR=list)
+# Runs the determinism probe on the target (-DTARGET=program, -DEMULATOR=list,
+# optional -DTARGET_ARGS)
 # and its host twin (-DHOST=program) in the same test run and fails on any
 # difference in their "world"/"case"/"digest" lines. No digest is stored.
 set(emu ${EMULATOR})
 execute_process(COMMAND ${HOST} OUTPUT_VARIABLE host_out RESULT_VARIABLE host_rc)
-execute_process(COMMAND ${emu} ${TARGET} OUTPUT_VARIABLE target_out RESULT_VARIABLE target_rc)
+execute_process(COMMAND ${emu} ${TARGET} ${TARGET_ARGS} OUTPUT_VARIABLE target_out RESULT_VARIABLE target_rc)
 if(NOT host_rc EQUAL 0)
   message(FATAL_ERROR "host twin ${HOST} failed (${host_rc}):\n${host_out}")
 endif()

@@ -158,8 +158,10 @@ std::uint64_t run_case(const World& w, const Preset& p, std::uint32_t seed, std:
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
   platform_setup();
+  // "perturb": change the first seed, so the comparison's own test sees a difference.
+  const bool perturb = argc > 1 && argv[1][0] == 'p';
   Fnv all;
   unsigned cases = 0;
   for (const World& w : kWorlds) {
@@ -175,7 +177,8 @@ int main() {
     for (const Preset& p : kPresets) {
       for (std::uint32_t seed : kSeeds) {
         const std::uint32_t budget = (seed & 1U) != 0U ? UINT32_MAX : 13U;
-        const std::uint64_t h = run_case(w, p, seed, budget);
+        const bool first = &w == &kWorlds[0] && &p == &kPresets[0] && seed == kSeeds[0];
+        const std::uint64_t h = run_case(w, p, perturb && first ? seed + 1U : seed, budget);
         all.u32(static_cast<std::uint32_t>(h));
         all.u32(static_cast<std::uint32_t>(h >> 32U));
         ++cases;
