@@ -81,6 +81,7 @@ def summarise(rows):
         "worst": max(ratios) if ratios else None,
         "evals": statistics.median([num(r, "evals") for r in rows]) if rows else None,
         "time": statistics.median([num(r, "time_ms") for r in rows]) if rows else None,
+        "cpu": statistics.median([num(r, "cpu_ms") for r in rows]) if rows and "cpu_ms" in rows[0] and rows[0]["cpu_ms"] not in ("", None) else None,
         "mem": statistics.median([num(r, "mem_bytes") for r in rows]) if rows else None,
         "mem_kind": rows[0]["mem_kind"] if rows else "",
     }

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include <sys/resource.h>
+#include <time.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -97,6 +98,7 @@ struct Row {
   double length = 0.0, theta = 0.0, astar = 0.0, optimum = 0.0;
   std::uint64_t evals = 0;
   double time_ms = 0.0;
+  double cpu_ms = 0.0;
   std::size_t mem_bytes = 0;
   std::string mem_kind;
   int iterations = 0;
@@ -128,7 +130,7 @@ double g_guide_max_cells = 0.0;
 
 void emit(const Row& r) {
   g_runs.row(r.family, r.world, r.edge, r.planner, r.budget_ms, r.returned ? 1 : 0, r.valid ? 1 : 0, r.length, r.theta,
-             r.astar, r.optimum, r.evals, r.time_ms, r.mem_bytes, r.mem_kind, r.iterations, r.stop);
+             r.astar, r.optimum, r.evals, r.time_ms, r.mem_bytes, r.mem_kind, r.iterations, r.stop, r.cpu_ms);
   const auto violation = [&](const char* what) {
     ++g_violations;
     std::fprintf(stderr, "\n%s: %s on %s\n", what, r.planner.c_str(), r.world.c_str());
@@ -169,6 +171,13 @@ class ProgressBar {
 ProgressBar g_bar;
 
 // --- measuring ---------------------------------------------------------------
+
+// CPU time of this thread: robust against the other jobs sharing the machine.
+double cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
 
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
@@ -258,10 +267,12 @@ Refs run_grid_refs(const World& w, const mb::BitGrid& bg, const G& cg, int repea
   for (int which = 0; which < 2; ++which) {
     const bool theta = which == 1;
     mb::GridSearchResult res;
-    std::vector<double> times;
+    std::vector<double> times, cpus;
     for (int k = 0; k < repeats; ++k) {
       const auto t0 = Clock::now();
+      const double c0 = cpu_ms();
       res = theta ? mb::theta_star(bg, w.start, w.goal) : mb::astar(bg, w.start, w.goal);
+      cpus.push_back(cpu_ms() - c0);
       times.push_back(ms_since(t0));
       if (times.back() > kLongRunMs) break;  // long runs are timed once: their noise is small
     }
@@ -276,6 +287,7 @@ Refs run_grid_refs(const World& w, const mb::BitGrid& bg, const G& cg, int repea
     r.length = res.found ? res.length : 0.0;
     r.evals = res.segment_checks;
     r.time_ms = median(times);
+    r.cpu_ms = median(cpus);
     r.mem_bytes = res.peak_bytes + bg.bytes();
     r.mem_kind = "counted";
     r.iterations = static_cast<int>(std::min<std::uint64_t>(res.expansions, 2000000000ULL));
@@ -343,11 +355,13 @@ MpsoTrace run_mpso(const World& w, const G& cg, const std::string& name, const m
   const bool lend = params.guide_after != 0U &&
                     static_cast<double>(e.x) * static_cast<double>(e.y) * static_cast<double>(e.z) <= g_guide_max_cells;
   typename P::Scratch* scratch = lend ? &guide_scratch<G>() : nullptr;
-  std::vector<double> times;
+  std::vector<double> times, cpus;
   mpso::Status st = mpso::Status::kNotStarted;
   for (int k = 0; k < repeats; ++k) {
     const auto t0 = Clock::now();
+    const double c0 = cpu_ms();
     st = planner.plan(cg, w.start, w.goal, params, seed, scratch);
+    cpus.push_back(cpu_ms() - c0);
     times.push_back(ms_since(t0));
     if (times.back() > kLongRunMs) break;
   }
@@ -368,6 +382,7 @@ MpsoTrace run_mpso(const World& w, const G& cg, const std::string& name, const m
   r.optimum = w.listed_optimum;
   r.evals = pr.evaluations;
   r.time_ms = median(times);
+  r.cpu_ms = median(cpus);
   r.mem_bytes = sizeof(P) + exact_grid_bytes(cg) * (scratch != nullptr ? 3U : 1U);  // grid (+ 2 scratch grids)
   r.mem_kind = "static";
   r.iterations = pr.iteration;
@@ -436,6 +451,7 @@ void run_world(const World& w, const mb::BitGrid& bg, const G& cg, const Config&
         r.optimum = w.listed_optimum;
         r.evals = o.collision_checks;
         r.time_ms = o.solve_ms;
+        r.cpu_ms = o.solve_cpu_ms;
         r.mem_kind = "rss";
         emit(r);
         if (b == cfg.budgets_ms.back() && r.valid && (ompl_best == 0.0 || r.length < ompl_best)) {
@@ -607,7 +623,8 @@ int main(int argc, char** argv) {
     else if (a == "--budgets") {
       cfg.budgets_ms.clear();
       for (int v : parse_ints(next())) cfg.budgets_ms.push_back(v);
-    } else if (a == "--no-ompl") cfg.ompl = false;
+    } else if (a == "--guide-max-cells") cfg.guide_max_cells = std::atof(next().c_str());
+    else if (a == "--no-ompl") cfg.ompl = false;
     else if (a == "--no-progress") cfg.progress = false;
     else {
       usage();
@@ -624,7 +641,7 @@ int main(int argc, char** argv) {
   if (std::system(mk.c_str()) != 0) return 2;
   g_runs.open(cfg.out + "/runs.csv",
               "family,world,edge,planner,budget_ms,returned,valid,length,theta,astar,optimum,evals,time_ms,mem_bytes,"
-              "mem_kind,iterations,stop");
+              "mem_kind,iterations,stop,cpu_ms");
   g_anytime.open(cfg.out + "/anytime.csv",
                  "family,world,edge,planner,ompl_best,ompl_best_planner,mpso_final,mpso_final_ms,mpso_time_to_ompl_best_ms");
   g_memory.open(cfg.out + "/memory.csv", "family,edge,planner,rss_growth_bytes,static_bytes");

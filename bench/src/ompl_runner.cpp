@@ -4,6 +4,8 @@
 #include <cmath>
 #include <memory>
 
+#include <time.h>
+
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
@@ -120,9 +122,13 @@ OmplResult run_ompl(const BitGrid& grid, const mpso::Cell& start, const mpso::Ce
   }
   planner->setProblemDefinition(pdef);
   planner->setup();
+  timespec c0{}, c1{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
   const auto t0 = std::chrono::steady_clock::now();
   const ob::PlannerStatus st = planner->solve(ob::timedPlannerTerminationCondition(budget_s));
   r.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
+  r.solve_cpu_ms = static_cast<double>(c1.tv_sec - c0.tv_sec) * 1e3 + static_cast<double>(c1.tv_nsec - c0.tv_nsec) * 1e-6;
   r.exact = st == ob::PlannerStatus::EXACT_SOLUTION;
   if (r.exact) {
     const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();

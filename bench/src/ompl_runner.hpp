@@ -25,6 +25,7 @@ struct OmplResult {
   double length = 0.0;                 // of `path`
   std::uint64_t collision_checks = 0;  // state + motion validity calls
   double solve_ms = 0.0;               // wall time of solve()
+  double solve_cpu_ms = 0.0;           // thread CPU time of solve()
 };
 
 // Seeds OMPL's global RNG; call once, before the first run.
