@@ -21,3 +21,11 @@ if(BUILD_TESTING)
   add_test(NAME bench_qemu_smoke COMMAND mpso_qemu_bench quick)
   set_tests_properties(bench_qemu_smoke PROPERTIES PASS_REGULAR_EXPRESSION "preset=tuned seed=1 status=ok")
 endif()
+
+if(MPSO_BOARD MATCHES "^mps2-")
+  # PC-sampling profile of one plan (bench/qemu/profile.sh); its 800 KB sample
+  # buffer needs the mps2 boards' 4 MB of RAM.
+  add_executable(mpso_qemu_profile profile.cpp)
+  target_link_libraries(mpso_qemu_profile PRIVATE mpso::core mpso::warnings mpso::platform)
+  target_compile_options(mpso_qemu_profile PRIVATE -g)
+endif()

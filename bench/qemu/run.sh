@@ -114,6 +114,17 @@ done
         printf "| <= 16 KiB flash for the planner | %d B .text at -O3, %d B at -Os | %s |\n", o3, os, verdict(os <= 16384) (o3 <= 16384 ? "" : " (at -Os only)")
       }' "$tmp/cortex-m4f.txt"
   fi
+  if [ "${MPSO_BENCH_PROFILE:-1}" = "1" ] && echo " $count_targets " | grep -q " cortex-m4f "; then
+    echo
+    echo "## Where the instructions go (Cortex-M4F, paper-env2, tuned, seed 1)"
+    echo
+    echo "PC samples every 1,000 retired instructions over one plan (\`bench/qemu/profile.sh\`), by"
+    echo "function, inlined functions counted as themselves:"
+    echo
+    echo '```'
+    bench/qemu/profile.sh cortex-m4f tuned 2>&1 | head -13
+    echo '```'
+  fi
 } > "$out"
 echo "bench: wrote $out" >&2
 cat "$out"

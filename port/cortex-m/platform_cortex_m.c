@@ -4,6 +4,7 @@
 #include <stdint.h>
 
 #include "mpso_port/platform.h"
+#include "mpso_port/profile.h"
 #include "semihosting.h"
 
 #ifndef MPSO_PORT_SYSCLK_HZ
@@ -18,7 +19,31 @@ enum { kReload = 0xFFFFFFU };
 
 static volatile uint32_t g_systick_wraps;
 
-void mpso_port_systick_handler(void) { g_systick_wraps = g_systick_wraps + 1U; }
+static uint32_t* volatile g_profile_buf;
+static volatile size_t g_profile_cap;
+static volatile size_t g_profile_count;
+
+/* Called with the exception frame (r0..r3, r12, lr, pc, xpsr). */
+void mpso_port_systick_frame(const uint32_t* frame) __attribute__((used));
+void mpso_port_systick_frame(const uint32_t* frame) {
+  uint32_t* buf = g_profile_buf;
+  if (buf == NULL) {
+    g_systick_wraps = g_systick_wraps + 1U;
+    return;
+  }
+  const size_t n = g_profile_count;
+  if (n < g_profile_cap) buf[n] = frame[6];
+  g_profile_count = n + 1U;
+}
+
+__attribute__((naked)) void mpso_port_systick_handler(void) {
+  __asm__ volatile(
+      "tst lr, #4\n"
+      "ite eq\n"
+      "mrseq r0, msp\n"
+      "mrsne r0, psp\n"
+      "b mpso_port_systick_frame\n");
+}
 
 void platform_setup(void) {
   /* SysTick on the processor clock, interrupt on every wrap of its 24 bits. */
@@ -31,6 +56,24 @@ void platform_setup(void) {
   while (SYST_CVR == 0U) {
   }
   g_systick_wraps = 0U;
+}
+
+void platform_profile_start(uint32_t* samples, size_t capacity, uint32_t period_ticks) {
+  SYST_CSR = 0U;
+  g_profile_count = 0U;
+  g_profile_cap = capacity;
+  g_profile_buf = samples;
+  SYST_RVR = period_ticks - 1U;
+  SYST_CVR = 0U;
+  SYST_CSR = 0x7U;
+}
+
+size_t platform_profile_stop(void) {
+  SYST_CSR = 0U;
+  g_profile_buf = NULL;
+  const size_t n = g_profile_count;
+  platform_setup();
+  return n;
 }
 
 void platform_write(const char* text) {

@@ -4,7 +4,7 @@
 # Runs the program on qemu-system-arm with semihosting (its output on stdout,
 # the arguments passed through SYS_GET_CMDLINE) and exits with the program's
 # own exit status (SYS_EXIT_EXTENDED). qemu is killed after MPSO_QEMU_TIMEOUT
-# seconds (default 300), so a hung program fails instead of hanging CI.
+# seconds (default 600), so a hung program fails instead of hanging CI.
 # MPSO_QEMU_ICOUNT=1 adds -icount shift=0,sleep=off: one virtual nanosecond per
 # retired instruction, exact and repeatable (for the instruction benchmarks).
 set -euo pipefail
@@ -27,11 +27,11 @@ if [ "${MPSO_QEMU_ICOUNT:-0}" = "1" ]; then
   extra+=(-icount shift=0,sleep=off)
 fi
 rc=0
-timeout -k 5 "${MPSO_QEMU_TIMEOUT:-300}" \
+timeout -k 5 "${MPSO_QEMU_TIMEOUT:-600}" \
   qemu-system-arm -M "$machine" -nographic -monitor none -serial none \
   -chardev stdio,id=semi0,mux=off -semihosting-config "$semi" \
   "${extra[@]}" -kernel "$elf" </dev/null || rc=$?
 if [ "$rc" -eq 124 ] || [ "$rc" -eq 137 ]; then
-  echo "qemu-run.sh: timeout after ${MPSO_QEMU_TIMEOUT:-300} s: $elf" >&2
+  echo "qemu-run.sh: timeout after ${MPSO_QEMU_TIMEOUT:-600} s: $elf" >&2
 fi
 exit "$rc"

@@ -1,0 +1,51 @@
+// PC-sampling profile of one full plan (paper-env2, tuned preset, seed 1) on
+// Cortex-M under qemu -icount: SysTick samples the PC every 25 ticks (1,000
+// retired instructions on mps2); profile.sh maps the PCs to functions.
+#include <cstdint>
+
+#include "mpso/mpso.hpp"
+#include "mpso_port/format.h"
+#include "mpso_port/platform.h"
+#include "mpso_port/profile.h"
+
+namespace {
+
+using Grid = mpso::OccupancyGrid<25, 25, 25>;
+using Planner = mpso::Planner<Grid, 10, 8>;
+
+Grid g_grid;
+Planner g_planner;
+constexpr std::size_t kCapacity = 200000;
+std::uint32_t g_samples[kCapacity];
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  platform_setup();
+  const bool paper = argc > 1 && argv[1][0] == 'p';
+  if (mpso::load_environment(mpso::kPaperEnv2, g_grid) != mpso::Status::kOk) return 1;
+  platform_profile_start(g_samples, kCapacity, 25U);
+  const mpso::Status s = g_planner.plan(g_grid, mpso::kPaperEnv2.start, mpso::kPaperEnv2.goal,
+                                        paper ? mpso::paper_preset() : mpso::tuned_preset(), 1U);
+  const std::size_t n = platform_profile_stop();
+  platform_write("profile status=");
+  platform_write(mpso::status_name(s));
+  platform_write(" samples=");
+  print_u64(n);
+  platform_write(" period=1000\n");
+  char buf[MPSO_FMT_BUFFER];
+  char line[9 * 12 + 2];
+  const std::size_t stored = n < kCapacity ? n : kCapacity;
+  for (std::size_t i = 0; i < stored; i += 8) {
+    std::size_t len = 0;
+    for (std::size_t j = i; j < i + 8 && j < stored; ++j) {
+      const std::size_t k = fmt_hex32(buf, g_samples[j]);
+      for (std::size_t c = 0; c < k; ++c) line[len++] = buf[c];
+      line[len++] = ' ';
+    }
+    line[len++] = '\n';
+    line[len] = '\0';
+    platform_write(line);
+  }
+  return s == mpso::Status::kOk ? 0 : 1;
+}
