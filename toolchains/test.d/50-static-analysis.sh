@@ -7,3 +7,7 @@ set -euo pipefail
 bash toolchains/analysis/run_cppcheck.sh
 cmake --preset tidy >/dev/null
 python3 toolchains/analysis/run_clang_tidy.py build/tidy -j 2
+# Static worst-case stack of a full plan (gcc -fstack-usage call-graph sum):
+# fails on recursion, indirect calls, unbounded frames or growth past the bound
+# documented in toolchains/analysis/README.md.
+python3 toolchains/analysis/stack_usage.py --bound 2048
