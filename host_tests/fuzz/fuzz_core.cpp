@@ -33,6 +33,11 @@
 #ifndef MPSO_FUZZ_PENDING
 #define MPSO_FUZZ_PENDING 0
 #endif
+// MPSO_FUZZ_GUIDE=1 also drives the guide route (Params::guide_after and the
+// scratch argument of Planner::start), for a core that has them.
+#ifndef MPSO_FUZZ_GUIDE
+#define MPSO_FUZZ_GUIDE 0
+#endif
 
 namespace {
 
@@ -241,6 +246,9 @@ Params read_params(Input& in) {
     p.refine_gbest = (b & 8U) != 0U;
   }
   if ((mask & 0x1000U) != 0U) p.max_evaluations = in.flag() ? in.u32() : static_cast<std::uint32_t>(in.range(0, 400));
+#if MPSO_FUZZ_GUIDE
+  if ((mask & 0x2000U) != 0U) p.guide_after = size(30);
+#endif
   return p;
 }
 
@@ -286,7 +294,15 @@ void run_planner(Input& in, const Grid& g, Planner& pl) {
   }
 
   const Status want = expected_start<Grid, MaxP, MaxW>(g, s, d, p);
+#if MPSO_FUZZ_GUIDE
+  static typename Planner::Scratch scratch_memory;
+  typename Planner::Scratch* scratch = in.flag() ? nullptr : &scratch_memory;
+  const Status st = pl.start(g, s, d, p, seed, scratch);
+  const std::uint64_t guide_evals = scratch != nullptr && p.guide_after != 0U ? 1U : 0U;
+#else
   const Status st = pl.start(g, s, d, p, seed);
+  const std::uint64_t guide_evals = 0U;
+#endif
   require_valid_status(st);
   if (tracing()) {
     std::fprintf(stderr, "start (%d,%d,%d)->(%d,%d,%d) extent (%d,%d,%d) particles %u waypoints %u iterations %u: %s\n",
@@ -316,7 +332,7 @@ void run_planner(Input& in, const Grid& g, Planner& pl) {
   // particle, then per iteration move every particle and, with refinement,
   // try every gbest waypoint once.
   const std::uint64_t per_iter = static_cast<std::uint64_t>(p.particles) + (p.refine_gbest ? p.waypoints : 0U);
-  const std::uint64_t max_evals = p.particles + static_cast<std::uint64_t>(p.max_iterations) * per_iter;
+  const std::uint64_t max_evals = p.particles + static_cast<std::uint64_t>(p.max_iterations) * per_iter + guide_evals;
 
   Status r = Status::kRunning;
   std::uint64_t units = 0U;
