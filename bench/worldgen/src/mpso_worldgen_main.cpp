@@ -23,19 +23,19 @@ bool parse_number(const char* text, unsigned long long max, unsigned long long& 
 int main(int argc, char** argv) {
   const char* usage = "usage: mpso-worldgen urban|walls|sealed EDGE SEED > world.json\n";
   if (argc != 4) {
-    std::fputs(usage, stderr);
+    (void)std::fputs(usage, stderr);
     return 2;
   }
   const std::string kind = argv[1];
   unsigned long long edge = 0, seed = 0;
   if (!parse_number(argv[2], static_cast<unsigned long long>(mpso_worldgen::kMaxEdge), edge) ||
       edge < static_cast<unsigned long long>(mpso_worldgen::kMinEdge)) {
-    std::fprintf(stderr, "mpso-worldgen: EDGE must be an integer in [%d, %d]\n", mpso_worldgen::kMinEdge,
+    (void)std::fprintf(stderr, "mpso-worldgen: EDGE must be an integer in [%d, %d]\n", mpso_worldgen::kMinEdge,
                  mpso_worldgen::kMaxEdge);
     return 2;
   }
   if (!parse_number(argv[3], 4294967295ULL, seed)) {
-    std::fputs("mpso-worldgen: SEED must be an integer in [0, 4294967295]\n", stderr);
+    (void)std::fputs("mpso-worldgen: SEED must be an integer in [0, 4294967295]\n", stderr);
     return 2;
   }
   const int e = static_cast<int>(edge);
@@ -45,9 +45,10 @@ int main(int argc, char** argv) {
   else if (kind == "walls") world = mpso_worldgen::generate_walls(e, s);
   else if (kind == "sealed") world = mpso_worldgen::generate_sealed(e, s);
   else {
-    std::fprintf(stderr, "mpso-worldgen: unknown kind \"%s\"\n%s", kind.c_str(), usage);
+    (void)std::fprintf(stderr, "mpso-worldgen: unknown kind \"%s\"\n%s", kind.c_str(), usage);
     return 2;
   }
-  std::fputs(mpso_host::scenario_to_json(world).c_str(), stdout);
+  // A world that did not reach the file must not look like success.
+  if (std::fputs(mpso_host::scenario_to_json(world).c_str(), stdout) < 0 || std::fflush(stdout) != 0) return 1;
   return 0;
 }

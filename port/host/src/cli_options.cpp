@@ -59,8 +59,10 @@ std::string parse_cli(int argc, char** argv, CliOptions& out) {
       std::string e = take_value(text);
       if (!e.empty()) return e;
       if (!parse_long(text, lo, hi, v)) {
-        return "option " + arg + ": \"" + text + "\" is not an integer in [" + std::to_string(lo) + ", " +
-               std::to_string(hi) + "]";
+        std::string m = "option " + arg;
+        m += ": \"" + text + "\" is not an integer in [";
+        m += std::to_string(lo) + ", " + std::to_string(hi) + "]";
+        return m;
       }
       return {};
     };

@@ -21,7 +21,7 @@ constexpr int kExitBadInput = 2;
 constexpr int kExitNoPath = 3;
 
 int bad_input(const std::string& message) {
-  std::fprintf(stderr, "mpso-plan: %s\n", message.c_str());
+  (void)std::fprintf(stderr, "mpso-plan: %s\n", message.c_str());  // nothing better to do if stderr fails
   return kExitBadInput;
 }
 
@@ -92,7 +92,7 @@ int run(int argc, char** argv) {
   const std::string cli_error = mpso_host::parse_cli(argc, argv, opt);
   if (!cli_error.empty()) return bad_input(cli_error);
   if (opt.help) {
-    std::fputs(mpso_host::cli_usage(), stdout);
+    (void)std::fputs(mpso_host::cli_usage(), stdout);
     return kExitPath;
   }
 
@@ -156,7 +156,11 @@ int run(int argc, char** argv) {
     if (!svg) return bad_input("cannot write " + opt.svg);
   }
   if (opt.json) {
-    std::fputs(mpso_host::result_to_json(outcome.result).c_str(), stdout);
+    // A result that did not reach its reader must not look like success.
+    if (std::fputs(mpso_host::result_to_json(outcome.result).c_str(), stdout) < 0 || std::fflush(stdout) != 0) {
+      (void)std::fprintf(stderr, "mpso-plan: cannot write the result to stdout\n");
+      return 1;
+    }
   } else {
     print_summary(opt, scenario, params, outcome);
     if (optimal > 0.0) std::printf("moving ai   optimal grid length %.8g\n", optimal);
@@ -171,9 +175,9 @@ int main(int argc, char** argv) {
   try {
     return run(argc, argv);
   } catch (const std::exception& ex) {
-    std::fprintf(stderr, "mpso-plan: internal error: %s\n", ex.what());
+    (void)std::fprintf(stderr, "mpso-plan: internal error: %s\n", ex.what());
   } catch (...) {
-    std::fprintf(stderr, "mpso-plan: internal error\n");
+    (void)std::fprintf(stderr, "mpso-plan: internal error\n");
   }
   return 1;  // not the user's input: neither 2 nor 3
 }

@@ -11,7 +11,7 @@ namespace mpso_host {
 
 std::string format_float(float v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(v));
+  if (std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(v)) < 0) return "nan";  // cannot happen for 32 bytes
   return buf;
 }
 

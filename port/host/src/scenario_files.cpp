@@ -84,9 +84,9 @@ std::string load_scenario_file(const std::string& path, Scenario& out) {
   try {
     if (ends_with(path, ".3dmap")) return load_3dmap(path, out);
     std::string text;
-    const std::string e = read_text(path, text);
+    std::string e = read_text(path, text);
     if (!e.empty()) return e;
-    const std::string pe = parse_scenario_json(text, out);
+    std::string pe = parse_scenario_json(text, out);
     return pe.empty() ? pe : path + ": " + pe;
   } catch (const std::exception& ex) {
     return path + ": cannot be read: " + ex.what();

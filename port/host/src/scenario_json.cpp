@@ -43,7 +43,7 @@ std::string read_int(const json& v, const std::string& path, long long lo, long 
 std::string read_triple(const json& v, const std::string& path, int out[3]) {
   if (!v.is_array() || v.size() != 3) return where(path) + ": expected an array of 3 integers";
   for (std::size_t i = 0; i < 3; ++i) {
-    const std::string e = read_int(v[i], path + "[" + std::to_string(i) + "]", INT32_MIN, INT32_MAX, out[i]);
+    std::string e = read_int(v[i], path + "[" + std::to_string(i) + "]", INT32_MIN, INT32_MAX, out[i]);
     if (!e.empty()) return e;
   }
   return {};
@@ -54,7 +54,7 @@ std::string fmt(const int v[3]) {
 }
 
 std::string read_cell(const json& v, const std::string& path, const int extent[3], mpso::Cell& out) {
-  int c[3];
+  int c[3] = {0, 0, 0};
   std::string e = read_triple(v, path, c);
   if (!e.empty()) return e;
   for (int a = 0; a < 3; ++a) {
@@ -79,7 +79,7 @@ std::string read_box(const json& v, const std::string& path, const int extent[3]
   if (!v.is_object()) return path + ": expected an object {\"min\": [x,y,z], \"max\": [x,y,z]}";
   std::string e = check_keys(v, path, {"min", "max"}, {"min", "max"});
   if (!e.empty()) return e;
-  int lo[3], hi[3];
+  int lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
   if (!(e = read_triple(v["min"], path + ".min", lo)).empty()) return e;
   if (!(e = read_triple(v["max"], path + ".max", hi)).empty()) return e;
   for (int a = 0; a < 3; ++a) {

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mpso_host/svg.hpp"
@@ -26,13 +27,14 @@ using P3 = std::array<double, 3>;
 
 constexpr double kWidth = 1500.0;
 constexpr double kHeight = 900.0;
+constexpr double kPi = 3.14159265358979323846;
 // Worlds above this many cells, or with more exposed faces, get a height map.
-constexpr std::size_t kMaxVoxelCells = 256U * 256U * 256U;
+constexpr std::size_t kMaxVoxelCells = std::size_t{256} * 256U * 256U;
 constexpr std::size_t kMaxFaces = 120000U;
 
 std::string num(double v, int decimals = 1) {
   char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  if (std::snprintf(buf, sizeof buf, "%.*f", decimals, v) < 0) return "0";
   std::string s = buf;
   if (s.find('.') != std::string::npos) {
     while (!s.empty() && s.back() == '0') s.pop_back();
@@ -60,6 +62,18 @@ double nice_step(double span, int target) {
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
   const double f = raw / mag;
   return (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * mag;
+}
+
+// Multiples of `step` in [from, to] (an integer counter: no drifting float loop).
+std::vector<double> ticks(double from, double to, double step) {
+  std::vector<double> out;
+  const double first = std::ceil(from / step - 1e-9);
+  for (long i = 0; i < 1000; ++i) {
+    const double g = (first + static_cast<double>(i)) * step;
+    if (g > to + 1e-9 * std::max(1.0, std::fabs(to))) break;
+    out.push_back(g);
+  }
+  return out;
 }
 
 std::string text(double x, double y, const std::string& t, const std::string& cls, const char* anchor = "start") {
@@ -137,8 +151,10 @@ std::string ramp(double f) {
   f = f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f);
   const double lo[3] = {200.0, 212.0, 226.0}, hi[3] = {47.0, 64.0, 90.0};
   char buf[16];
-  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", static_cast<int>(lo[0] + (hi[0] - lo[0]) * f),
-                static_cast<int>(lo[1] + (hi[1] - lo[1]) * f), static_cast<int>(lo[2] + (hi[2] - lo[2]) * f));
+  if (std::snprintf(buf, sizeof buf, "#%02x%02x%02x", static_cast<int>(lo[0] + (hi[0] - lo[0]) * f),
+                    static_cast<int>(lo[1] + (hi[1] - lo[1]) * f), static_cast<int>(lo[2] + (hi[2] - lo[2]) * f)) < 0) {
+    return "#888888";
+  }
   return buf;
 }
 
@@ -155,14 +171,14 @@ std::string panel(const Rect& r, const std::string& caption) {
 // --- the 3D view ------------------------------------------------------------
 
 struct Camera {
-  P3 dir;    // towards the viewer
-  P3 right;  // screen x
-  P3 up;     // screen -y
-  int sign[3];
+  P3 dir{};    // towards the viewer
+  P3 right{};  // screen x
+  P3 up{};     // screen -y
+  int sign[3] = {1, 1, 1};
   double scale = 1.0, ox = 0.0, oy = 0.0;
 
   Camera(double azimuth_deg, double elevation_deg) {
-    const double az = azimuth_deg * M_PI / 180.0, el = elevation_deg * M_PI / 180.0;
+    const double az = azimuth_deg * kPi / 180.0, el = elevation_deg * kPi / 180.0;
     dir = {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
     const double rn = std::hypot(dir[0], dir[1]);
     right = {-dir[1] / rn, dir[0] / rn, 0.0};
@@ -244,7 +260,7 @@ void add_faces(const Voxels& v, const Camera& cam, std::vector<Item>& items) {
 
 std::vector<P3> path_points(const PlanResult& r) {
   std::vector<P3> pts;
-  for (const auto& w : r.waypoints) pts.push_back({w[0], w[1], w[2]});
+  for (const auto& w : r.waypoints) pts.push_back({static_cast<double>(w[0]), static_cast<double>(w[1]), static_cast<double>(w[2])});
   return pts;
 }
 
@@ -256,8 +272,9 @@ void add_path(const std::vector<P3>& pts, const Camera& cam, std::vector<Item>& 
     for (std::size_t ax = 0; ax < 3; ++ax) {
       const double lo = std::min(a[ax], b[ax]), hi = std::max(a[ax], b[ax]);
       if (hi - lo < 1e-12) continue;
-      for (double k = std::ceil(lo - 0.5) + 0.5; k < hi; k += 1.0) {
-        const double t = (k - a[ax]) / (b[ax] - a[ax]);
+      // Cell boundaries are the planes c + 0.5 for integer c.
+      for (auto c = static_cast<long>(std::ceil(lo - 0.5)); static_cast<double>(c) + 0.5 < hi; ++c) {
+        const double t = (static_cast<double>(c) + 0.5 - a[ax]) / (b[ax] - a[ax]);
         if (t > 0.0 && t < 1.0) cuts.push_back(t);
       }
     }
@@ -276,8 +293,16 @@ void add_path(const std::vector<P3>& pts, const Camera& cam, std::vector<Item>& 
         const double cell = cam.sign[ax] > 0 ? std::ceil(m[ax] - 0.5) : std::floor(m[ax] + 0.5);
         key += cam.sign[ax] * static_cast<long>(cell);
       }
-      const std::string d = "M" + cam.pt(p0) + "L" + cam.pt(p1);
-      items.push_back({key, "<path class=\"halo\" d=\"" + d + "\"/><path class=\"path\" d=\"" + d + "\"/>\n"});
+      std::string d = "M";
+      d += cam.pt(p0);
+      d += "L";
+      d += cam.pt(p1);
+      std::string svg = "<path class=\"halo\" d=\"";
+      svg += d;
+      svg += "\"/><path class=\"path\" d=\"";
+      svg += d;
+      svg += "\"/>\n";
+      items.push_back({key, std::move(svg)});
     }
   }
   for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
@@ -335,11 +360,11 @@ std::string view_3d(const Scenario& s, const Voxels& v, const PlanResult& r, con
   o += "<path class=\"floor\" d=\"M" + cam.pt(f00) + "L" + cam.pt(f10) + "L" + cam.pt(f11) + "L" + cam.pt(f01) + "Z\"/>\n";
   const int big = std::max(s.extent[0], std::max(s.extent[1], s.extent[2]));
   const double step = nice_step(big, 5);
-  for (double g = 0.0; g <= s.extent[0] - 1; g += step) {
+  for (const double g : ticks(0.0, s.extent[0] - 1, step)) {
     o += "<path class=\"grid\" d=\"M" + cam.pt({g, -0.5, -0.5}) + "L" + cam.pt({g, ey, -0.5}) + "\"/>\n";
     o += text(cam.sx({g, -0.5, -0.5}), cam.sy({g, -0.5, -0.5}) + 16.0, num(g, 0), "tick", "middle");
   }
-  for (double g = 0.0; g <= s.extent[1] - 1; g += step) {
+  for (const double g : ticks(0.0, s.extent[1] - 1, step)) {
     o += "<path class=\"grid\" d=\"M" + cam.pt({-0.5, g, -0.5}) + "L" + cam.pt({ex, g, -0.5}) + "\"/>\n";
     o += text(cam.sx({ex, g, -0.5}) + 8.0, cam.sy({ex, g, -0.5}) + 12.0, num(g, 0), "tick", "start");
   }
@@ -347,7 +372,7 @@ std::string view_3d(const Scenario& s, const Voxels& v, const PlanResult& r, con
   // no obstacle can stand in front of it.
   const P3 zb = {-0.5, -0.5, -0.5}, zt = {-0.5, -0.5, ez};
   o += "<path class=\"axis\" d=\"M" + cam.pt(zb) + "L" + cam.pt(zt) + "\"/>\n";
-  for (double g = 0.0; g <= s.extent[2] - 1; g += step) {
+  for (const double g : ticks(0.0, s.extent[2] - 1, step)) {
     const P3 p = {-0.5, -0.5, g};
     o += "<path class=\"axis\" d=\"M" + cam.pt(p) + "l-6 0\"/>\n";
     o += text(cam.sx(p) - 10.0, cam.sy(p) + 4.0, num(g, 0), "tick", "end");
@@ -419,11 +444,11 @@ std::string plane_axes(const Plane& pl, const char* xl, const char* yl) {
                   "\" height=\"" + num(pl.cs * pl.h) + "\" class=\"frame\"/>\n";
   const double sx = nice_step(pl.w, 5), sy = nice_step(pl.h, 5);
   const double bottom = pl.y0 + pl.cs * pl.h;
-  for (double g = 0.0; g <= pl.w - 1; g += sx) {
+  for (const double g : ticks(0.0, pl.w - 1, sx)) {
     o += line(pl.px(g), bottom, pl.px(g), bottom + 5.0, "axis");
     o += text(pl.px(g), bottom + 18.0, num(g, 0), "tick", "middle");
   }
-  for (double g = 0.0; g <= pl.h - 1; g += sy) {
+  for (const double g : ticks(0.0, pl.h - 1, sy)) {
     o += line(pl.x0 - 5.0, pl.py(g), pl.x0, pl.py(g), "axis");
     o += text(pl.x0 - 8.0, pl.py(g) + 4.0, num(g, 0), "tick", "end");
   }
@@ -487,13 +512,13 @@ std::string flat_path(const Plane& pl, const PlanResult& r, int ax, int ay, cons
   if (r.waypoints.size() >= 2) {
     std::string d;
     for (std::size_t i = 0; i < r.waypoints.size(); ++i) {
-      d += (i == 0 ? "M" : "L") + num(pl.px(r.waypoints[i][static_cast<std::size_t>(ax)])) + " " +
-           num(pl.py(r.waypoints[i][static_cast<std::size_t>(ay)]));
+      d += (i == 0 ? "M" : "L") + num(pl.px(static_cast<double>(r.waypoints[i][static_cast<std::size_t>(ax)]))) + " " +
+           num(pl.py(static_cast<double>(r.waypoints[i][static_cast<std::size_t>(ay)])));
     }
     o += "<path class=\"halo\" d=\"" + d + "\"/><path class=\"path\" d=\"" + d + "\"/>\n";
     for (std::size_t i = 1; i + 1 < r.waypoints.size(); ++i) {
-      o += "<circle cx=\"" + num(pl.px(r.waypoints[i][static_cast<std::size_t>(ax)])) + "\" cy=\"" +
-           num(pl.py(r.waypoints[i][static_cast<std::size_t>(ay)])) + "\" r=\"3.2\" class=\"wp\"/>\n";
+      o += "<circle cx=\"" + num(pl.px(static_cast<double>(r.waypoints[i][static_cast<std::size_t>(ax)]))) + "\" cy=\"" +
+           num(pl.py(static_cast<double>(r.waypoints[i][static_cast<std::size_t>(ay)]))) + "\" r=\"3.2\" class=\"wp\"/>\n";
     }
   }
   const int sc[3] = {s.start.x, s.start.y, s.start.z}, gc[3] = {s.goal.x, s.goal.y, s.goal.z};
@@ -553,13 +578,14 @@ std::string side_view(const Scenario& s, const PlanResult& r, const Rect& area) 
 
 std::string convergence(const PlanResult& r, const SvgCaption& cap, const Rect& area) {
   std::string o = panel(area, "Convergence: gbest path length per iteration");
+  const double line_length = static_cast<double>(cap.straight_line);
   const Rect pr{area.x + 70.0, area.y + 44.0, area.w - 96.0, area.h - 96.0};
   if (r.convergence.empty()) {
     o += text(pr.x + pr.w / 2.0, pr.y + pr.h / 2.0,
               r.status == "unreachable" ? "no search: the goal is proven unreachable" : "no samples", "note", "middle");
     return o;
   }
-  double lo = cap.straight_line, hi = cap.straight_line;
+  double lo = line_length, hi = line_length;
   for (const auto& c : r.convergence) {
     if (c.blocked_cells == 0U) {
       lo = std::min(lo, static_cast<double>(c.length));
@@ -574,7 +600,6 @@ std::string convergence(const PlanResult& r, const SvgCaption& cap, const Rect& 
   }
   bool clipped = false;
   if (final_length > 0.0F) {
-    const double line_length = static_cast<double>(cap.straight_line);
     const double excess = static_cast<double>(final_length) - line_length;
     const double cap_hi = line_length + std::max(4.0 * excess, 0.12 * line_length);
     if (hi > cap_hi) {
@@ -591,12 +616,12 @@ std::string convergence(const PlanResult& r, const SvgCaption& cap, const Rect& 
   o += "<rect x=\"" + num(pr.x) + "\" y=\"" + num(pr.y) + "\" width=\"" + num(pr.w) + "\" height=\"" + num(pr.h) +
        "\" class=\"plot\"/>\n";
   const double ys = nice_step(hi - lo, 5);
-  for (double g = std::ceil(lo / ys) * ys; g <= hi; g += ys) {
+  for (const double g : ticks(lo, hi, ys)) {
     o += line(pr.x, Y(g), pr.x + pr.w, Y(g), "grid");
     o += text(pr.x - 8.0, Y(g) + 4.0, num(g, ys < 1.0 ? 1 : 0), "tick", "end");
   }
   const double xs = std::max(1.0, nice_step(it_max, 6));
-  for (double g = 0.0; g <= it_max + 1e-9; g += xs) {
+  for (const double g : ticks(0.0, it_max, xs)) {
     o += line(X(g), pr.y + pr.h, X(g), pr.y + pr.h + 5.0, "axis");
     o += text(X(g), pr.y + pr.h + 18.0, num(g, 0), "tick", "middle");
   }
@@ -617,14 +642,14 @@ std::string convergence(const PlanResult& r, const SvgCaption& cap, const Rect& 
          num(pr.h) + "\" class=\"infeasible\"/>\n";
     o += text(pr.x + 6.0, pr.y + 16.0, "gbest collides", "note", "start");
   }
-  o += line(pr.x, Y(cap.straight_line), pr.x + pr.w, Y(cap.straight_line), "bound");
-  o += text(pr.x + pr.w - 6.0, Y(cap.straight_line) + 15.0, "straight line " + num(cap.straight_line, 2), "note", "end");
+  o += line(pr.x, Y(line_length), pr.x + pr.w, Y(line_length), "bound");
+  o += text(pr.x + pr.w - 6.0, Y(line_length) + 15.0, "straight line " + num(line_length, 2), "note", "end");
   std::string d;
   double last_y = 0.0;
   bool started = false;
   for (const auto& c : r.convergence) {
     if (c.blocked_cells != 0U) continue;
-    const double y = Y(c.length);
+    const double y = Y(static_cast<double>(c.length));
     if (!started) d = "M" + num(X(c.iteration)) + " " + num(y);
     else d += "H" + num(X(c.iteration)) + "V" + num(y);
     last_y = y;
@@ -641,7 +666,7 @@ std::string convergence(const PlanResult& r, const SvgCaption& cap, const Rect& 
   return o;
 }
 
-const char* kStyle =
+constexpr const char* kStyle =
     "<style>\n"
     "text{font-family:'DejaVu Sans',Helvetica,Arial,sans-serif;fill:#1d2733}\n"
     ".title{font-size:24px;font-weight:bold}.sub{font-size:15px;fill:#4a5868}\n"
@@ -676,13 +701,13 @@ std::string render_svg(const Scenario& s, const PlanResult& r, const SvgCaption&
   o += kStyle;
   o += "<rect width=\"100%\" height=\"100%\" fill=\"#f3f4f6\"/>\n";
   std::string headline = s.name + " \u2014 MPSO, preset " + cap.preset + ", seed " + std::to_string(cap.seed);
-  headline += r.status == "ok" ? " \u2014 length " + num(r.length, 3) : " \u2014 " + r.status;
+  headline += r.status == "ok" ? " \u2014 length " + num(static_cast<double>(r.length), 3) : " \u2014 " + r.status;
   o += text(24.0, 38.0, headline, "title");
   std::string sub = "grid " + std::to_string(s.extent[0]) + "\u00d7" + std::to_string(s.extent[1]) + "\u00d7" +
                     std::to_string(s.extent[2]) + ", start (" + std::to_string(s.start.x) + "," +
                     std::to_string(s.start.y) + "," + std::to_string(s.start.z) + ") \u2192 goal (" +
                     std::to_string(s.goal.x) + "," + std::to_string(s.goal.y) + "," + std::to_string(s.goal.z) +
-                    "), straight line " + num(cap.straight_line, 3) + ", " + std::to_string(r.iterations) +
+                    "), straight line " + num(static_cast<double>(cap.straight_line), 3) + ", " + std::to_string(r.iterations) +
                     " iterations, " + std::to_string(r.evaluations) + " evaluations";
   if (r.waypoints.size() >= 2) sub += ", " + std::to_string(r.waypoints.size() - 2) + " intermediate waypoints";
   o += text(24.0, 62.0, sub, "sub");
