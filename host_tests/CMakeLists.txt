@@ -26,36 +26,40 @@ else()
   set(MPSO_TEST_MAIN main.cpp)
 endif()
 
-add_executable(mpso_core_tests ${MPSO_TEST_MAIN} unity_reporter.cpp ${MPSO_CORE_TEST_SOURCES})
-target_include_directories(mpso_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mpso_core_tests PRIVATE mpso::core mpso::warnings ${MPSO_DOCTEST_TARGET})
-if(CMAKE_CROSSCOMPILING)
-  target_link_libraries(mpso_core_tests PRIVATE mpso::platform_hosted)
-  set(MPSO_TARGET_TEST_SEEDS 5 CACHE STRING "random seeds per planner property test on Cortex-M targets")
-  if(MPSO_PLATFORM STREQUAL "cortex-m")
-    # Fewer random seeds per property on the slow emulated MCUs.
-    target_compile_definitions(mpso_core_tests PRIVATE MPSO_TEST_SEEDS=${MPSO_TARGET_TEST_SEEDS})
+# Bare-metal RISC-V has no C library (no doctest image): the C API,
+# determinism and firmware programs are its tests.
+if(NOT CMAKE_CROSSCOMPILING OR TARGET mpso_platform_hosted)
+  add_executable(mpso_core_tests ${MPSO_TEST_MAIN} unity_reporter.cpp ${MPSO_CORE_TEST_SOURCES})
+  target_include_directories(mpso_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(mpso_core_tests PRIVATE mpso::core mpso::warnings ${MPSO_DOCTEST_TARGET})
+  if(CMAKE_CROSSCOMPILING)
+    target_link_libraries(mpso_core_tests PRIVATE mpso::platform_hosted)
+    set(MPSO_TARGET_TEST_SEEDS 5 CACHE STRING "random seeds per planner property test on Cortex-M targets")
+    if(MPSO_PLATFORM STREQUAL "cortex-m")
+      # Fewer random seeds per property on the slow emulated MCUs.
+      target_compile_definitions(mpso_core_tests PRIVATE MPSO_TEST_SEEDS=${MPSO_TARGET_TEST_SEEDS})
+    endif()
   endif()
-endif()
-add_test(NAME core_tests COMMAND mpso_core_tests)
+  add_test(NAME core_tests COMMAND mpso_core_tests)
 
-# The Unity reporter prints what Unity tools expect (checked on the host and,
-# through the emulator, on every target).
-add_executable(mpso_unity_reporter_test unity_reporter_test.cpp)
-target_include_directories(mpso_unity_reporter_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mpso_unity_reporter_test PRIVATE mpso::warnings ${MPSO_DOCTEST_TARGET})
-if(CMAKE_CROSSCOMPILING)
-  target_link_libraries(mpso_unity_reporter_test PRIVATE mpso::platform_hosted)
+  # The Unity reporter prints what Unity tools expect (checked on the host and,
+  # through the emulator, on every target).
+  add_executable(mpso_unity_reporter_test unity_reporter_test.cpp)
+  target_include_directories(mpso_unity_reporter_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(mpso_unity_reporter_test PRIVATE mpso::warnings ${MPSO_DOCTEST_TARGET})
+  if(CMAKE_CROSSCOMPILING)
+    target_link_libraries(mpso_unity_reporter_test PRIVATE mpso::platform_hosted)
+  endif()
+  add_test(NAME unity_reporter_output
+    COMMAND ${CMAKE_COMMAND} "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}"
+            -DPROGRAM=$<TARGET_FILE:mpso_unity_reporter_test>
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_unity_output.cmake)
 endif()
-add_test(NAME unity_reporter_output
-  COMMAND ${CMAKE_COMMAND} "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}"
-          -DPROGRAM=$<TARGET_FILE:mpso_unity_reporter_test>
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_unity_output.cmake)
 
 # The C interface, from a C program (core/c_api), on the host and every target.
 if(TARGET mpso_c_api_test)
   add_test(NAME c_api COMMAND mpso_c_api_test)
-  if(MPSO_PLATFORM STREQUAL "cortex-m")
+  if(MPSO_PLATFORM STREQUAL "cortex-m" OR MPSO_PLATFORM STREQUAL "riscv-virt")
     # Like the firmware, a C program using the API links no allocator at all.
     add_test(NAME c_api_no_allocator
       COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:mpso_c_api_test>

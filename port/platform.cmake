@@ -38,7 +38,7 @@ if(MPSO_PLATFORM STREQUAL "cortex-m")
   target_link_libraries(mpso_port_cm PRIVATE mpso::warnings)
 
   # No allocator: -nostdlib, the minimal libc, libm for soft-float sqrtf, libgcc.
-  add_library(mpso_port_minilibc STATIC ${MPSO_PORT_DIR}/cortex-m/minilibc.c)
+  add_library(mpso_port_minilibc STATIC ${MPSO_PORT_DIR}/common/minilibc.c)
   target_compile_options(mpso_port_minilibc PRIVATE -fno-builtin)
   target_link_libraries(mpso_port_minilibc PRIVATE mpso::warnings)
   add_library(mpso_platform INTERFACE)
@@ -60,6 +60,25 @@ if(MPSO_PLATFORM STREQUAL "cortex-m")
   target_link_options(mpso_platform_hosted INTERFACE
     --specs=nano.specs -u _printf_float -L${MPSO_PORT_DIR}/cortex-m/ld -T${_ld}
     -Wl,--defsym=__stack_size=${_hosted_stack})
+elseif(MPSO_PLATFORM STREQUAL "riscv-virt")
+  # Bare-metal RISC-V on qemu virt: no C library at all, so no hosted flavour
+  # (no mpso::platform_hosted: the doctest images are not built here).
+  enable_language(ASM)
+  add_library(mpso_port_rv OBJECT
+    ${MPSO_PORT_DIR}/riscv/startup.S
+    ${MPSO_PORT_DIR}/riscv/platform_riscv.c
+    ${MPSO_PORT_DIR}/common/format.c)
+  target_include_directories(mpso_port_rv PUBLIC ${MPSO_PORT_DIR}/include)
+  target_link_libraries(mpso_port_rv PRIVATE mpso::warnings)
+  add_library(mpso_port_minilibc STATIC ${MPSO_PORT_DIR}/common/minilibc.c)
+  target_compile_options(mpso_port_minilibc PRIVATE -fno-builtin)
+  target_link_libraries(mpso_port_minilibc PRIVATE mpso::warnings)
+  add_library(mpso_platform INTERFACE)
+  target_sources(mpso_platform INTERFACE $<TARGET_OBJECTS:mpso_port_rv>)
+  target_include_directories(mpso_platform INTERFACE ${MPSO_PORT_DIR}/include)
+  target_link_options(mpso_platform INTERFACE -nostdlib -T${MPSO_PORT_DIR}/riscv/virt.ld
+    -Wl,--no-warn-rwx-segments -Wl,--build-id=none)
+  target_link_libraries(mpso_platform INTERFACE mpso_port_minilibc gcc)
 else()
   add_library(mpso_platform STATIC ${MPSO_PORT_DIR}/posix/platform_posix.c ${MPSO_PORT_DIR}/common/format.c)
   target_include_directories(mpso_platform PUBLIC ${MPSO_PORT_DIR}/include)
@@ -68,7 +87,9 @@ else()
   target_link_libraries(mpso_platform_hosted INTERFACE mpso_platform)
 endif()
 add_library(mpso::platform ALIAS mpso_platform)
-add_library(mpso::platform_hosted ALIAS mpso_platform_hosted)
+if(TARGET mpso_platform_hosted)
+  add_library(mpso::platform_hosted ALIAS mpso_platform_hosted)
+endif()
 
 # Prints .text/.data/.bss of a program after each build (bare metal).
 function(mpso_print_size target)

@@ -12,8 +12,10 @@ if(BUILD_TESTING)
     COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:mpso-firmware>
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_allocator_elf.cmake)
   # The check can fail: it rejects an image linked with newlib's malloc.
-  add_test(NAME firmware_allocator_check_rejects_hosted_image
-    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:port_hosted_smoke>
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_allocator_elf.cmake)
-  set_tests_properties(firmware_allocator_check_rejects_hosted_image PROPERTIES WILL_FAIL TRUE)
+  if(TARGET port_hosted_smoke)
+    add_test(NAME firmware_allocator_check_rejects_hosted_image
+      COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:port_hosted_smoke>
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_allocator_elf.cmake)
+    set_tests_properties(firmware_allocator_check_rejects_hosted_image PROPERTIES WILL_FAIL TRUE)
+  endif()
 endif()

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # CTest emulator for the bare-metal targets:
 #   qemu-run.sh <machine> <program.elf> [args...]
-# Runs the program on qemu-system-arm with semihosting (its output on stdout,
+# Runs the program on qemu-system-arm (or, for riscv64-virt,
+# qemu-system-riscv64 -M virt -bios none) with semihosting (its output on stdout,
 # the arguments passed through SYS_GET_CMDLINE) and exits with the program's
 # own exit status (SYS_EXIT_EXTENDED). qemu is killed after MPSO_QEMU_TIMEOUT
 # seconds (default 600), so a hung program fails instead of hanging CI.
@@ -26,9 +27,13 @@ extra=()
 if [ "${MPSO_QEMU_ICOUNT:-0}" = "1" ]; then
   extra+=(-icount shift=0,sleep=off)
 fi
+case "$machine" in
+  riscv64-virt) system=(qemu-system-riscv64 -M virt -bios none) ;;  # bare-metal RISC-V, M-mode
+  *) system=(qemu-system-arm -M "$machine") ;;
+esac
 rc=0
 timeout -k 5 "${MPSO_QEMU_TIMEOUT:-600}" \
-  qemu-system-arm -M "$machine" -nographic -monitor none -serial none \
+  "${system[@]}" -nographic -monitor none -serial none \
   -chardev stdio,id=semi0,mux=off -semihosting-config "$semi" \
   "${extra[@]}" -kernel "$elf" </dev/null || rc=$?
 if [ "$rc" -eq 124 ] || [ "$rc" -eq 137 ]; then

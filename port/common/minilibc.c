@@ -59,7 +59,7 @@ int strcmp(const char* a, const char* b) {
   return (int)(unsigned char)*a - (int)(unsigned char)*b;
 }
 
-#if !defined(__ARM_FP)
+#if defined(__arm__) && !defined(__ARM_FP)
 /* Without an FPU GCC calls sqrtf even with -fno-math-errno. newlib's
  * correctly rounded __ieee754_sqrtf (libm, no errno, no allocation) is the
  * same code the test images reach through newlib's sqrtf wrapper. */
