@@ -20,6 +20,8 @@ namespace mpso_host {
 // Planner capacity of the front end; --particles/--waypoints above it are bad input.
 constexpr int kMaxParticles = 32;
 constexpr int kMaxWaypoints = 32;
+// Worlds up to this many cells get the planner's guide-route fallback (see run_on).
+constexpr std::uint64_t kMaxGuideCells = std::uint64_t{1} << 24U;
 
 struct RunRequest {
   const Scenario* scenario;
@@ -87,7 +89,12 @@ RunOutcome run_on(const RunRequest& req) {
 
   t0 = std::chrono::steady_clock::now();
   auto& planner = ws.planner;
-  out.status = planner.start(ws.grid, s.start, s.goal, req.params, req.seed, &ws.guide);
+  // The guide wave sweeps the whole extent once per layer: seconds up to
+  // 256^3 cells, minutes on a Moving AI map, so larger worlds go without it.
+  const auto cells = static_cast<std::uint64_t>(s.extent[0]) * static_cast<std::uint64_t>(s.extent[1]) *
+                     static_cast<std::uint64_t>(s.extent[2]);
+  auto* guide = cells <= kMaxGuideCells ? &ws.guide : nullptr;
+  out.status = planner.start(ws.grid, s.start, s.goal, req.params, req.seed, guide);
   if (out.status != mpso::Status::kOk) return out;
   // One evaluation per step: the same search as plan() (the budget only cuts
   // the work into pieces), sampled after every iteration for the plot.
