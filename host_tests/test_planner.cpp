@@ -267,3 +267,24 @@ TEST_CASE("with guide scratch: walls with small windows are crossed, a sealed go
   CHECK(g_planner.progress().stop_reason == mpso::StopReason::kProvenUnreachable);
   CHECK_FALSE(g_planner.best_cost().feasible());
 }
+
+TEST_CASE("with guide scratch: paper environments give valid, shorter paths for every seed") {
+  static Planner::Scratch scratch;
+  const mpso::EnvironmentSpec* envs[] = {&mpso::kPaperEnv1, &mpso::kPaperEnv2};
+  for (const mpso::EnvironmentSpec* env : envs) {
+    REQUIRE(mpso::load_environment(*env, g_grid) == mpso::Status::kOk);
+    double alone = 0.0, guided = 0.0;
+    for (std::uint32_t seed = 1; seed <= MPSO_TEST_SEEDS; ++seed) {
+      CAPTURE(env->name);
+      CAPTURE(seed);
+      REQUIRE(g_planner.plan(g_grid, env->start, env->goal, mpso::tuned_preset(), seed) == mpso::Status::kOk);
+      alone += static_cast<double>(g_planner.best_cost().length);
+      REQUIRE(g_planner.plan(g_grid, env->start, env->goal, mpso::tuned_preset(), seed, &scratch) == mpso::Status::kOk);
+      const Checked c = check_path(g_grid, g_planner, env->start, env->goal);
+      CAPTURE(c.why);
+      REQUIRE(c.valid);
+      guided += c.length;
+    }
+    CHECK(guided <= alone);
+  }
+}

@@ -5,8 +5,9 @@
 // traced from the start and pulled straight by line-of-sight checks.
 //
 // Memory: the caller's GuideScratch, two bit grids of the world's capacity.
-// Work: one sweep over the extent per wave layer (layers <= route length in
-// face steps), done one layer per call so a planner can spread it over ticks.
+// Work: one sweep per wave layer over the bounding box of the wave so far
+// (layers <= route length in face steps), one layer per call so a planner
+// can spread it over ticks.
 #pragma once
 
 #include <cstdint>
@@ -36,6 +37,8 @@ class GuideWave {
     s_->low.reset(e.x, e.y, e.z);
     s_->high.reset(e.x, e.y, e.z);
     set_label(goal, 1);
+    lo_ = goal;
+    hi_ = goal;
     layer_ = 0;
     done_ = false;
     reached_start_ = false;
@@ -47,15 +50,20 @@ class GuideWave {
     if (done_) return false;
     const int from = static_cast<int>(layer_ % 3U) + 1;
     const int to = static_cast<int>((layer_ + 1U) % 3U) + 1;
-    const Cell e = grid_->extent();
+    // The last layer lies inside the bounding box of the labelled cells.
+    const Cell lo = lo_, hi = hi_;
+    // Each cell of the last layer labels its free, unlabelled face neighbours.
+    // Cells labelled now carry `to`, never `from`, so they do not spread twice.
     bool grew = false;
-    for (int z = 0; z < e.z; ++z)
-      for (int y = 0; y < e.y; ++y)
-        for (int x = 0; x < e.x; ++x) {
-          if (label(x, y, z) != 0 || grid_->blocked(x, y, z)) continue;
-          if (label(x - 1, y, z) == from || label(x + 1, y, z) == from || label(x, y - 1, z) == from ||
-              label(x, y + 1, z) == from || label(x, y, z - 1) == from || label(x, y, z + 1) == from) {
-            set_label(Cell{x, y, z}, to);
+    for (int z = lo.z; z <= hi.z; ++z)
+      for (int y = lo.y; y <= hi.y; ++y)
+        for (int x = lo.x; x <= hi.x; ++x) {
+          if (label(x, y, z) != from) continue;
+          const Cell n[6] = {{x - 1, y, z}, {x + 1, y, z}, {x, y - 1, z}, {x, y + 1, z}, {x, y, z - 1}, {x, y, z + 1}};
+          for (const Cell& q : n) {
+            if (grid_->blocked(q) || label(q.x, q.y, q.z) != 0) continue;
+            set_label(q, to);
+            widen(q);
             grew = true;
           }
         }
@@ -69,47 +77,80 @@ class GuideWave {
 
   // Traces the route from start to goal and keeps only its turning points:
   // from each anchor, the farthest route cell still in line of sight.
-  // Writes up to `capacity` interior points (start and goal excluded) and
-  // returns their count, or -1 when the wave did not reach the start or the
-  // route needs more turning points than `capacity`.
+  // Writes at most `capacity` interior points (start and goal excluded) and
+  // returns their count, or -1 when the wave did not reach the start. A route
+  // with more turns than `capacity` keeps every k-th turn (k as small as
+  // fits): no longer collision-free, but in the right corridor for the swarm.
   int turning_points(const Cell& start, const Cell& goal, Vec3* out, int capacity) const {
-    if (!reached_start_) return -1;
+    if (!reached_start_ || capacity < 1) return -1;
+    const int turns = trace(start, goal, nullptr, 1, 0);
+    if (turns < 0) return -1;
+    const int stride = turns <= capacity ? 1 : (turns + capacity - 1) / capacity;
+    return trace(start, goal, out, stride, capacity);
+  }
+
+ private:
+  // One walk down the wave; stores every `stride`-th turn into out (when not
+  // null, at most `capacity`), returns the number of turns stored or seen.
+  int trace(const Cell& start, const Cell& goal, Vec3* out, int stride, int capacity) const {
     Cell anchor = start, here = start, visible = start;
-    int count = 0;
+    int seen = 0, stored = 0;
     // A traced step always lowers the distance by one: layer_ steps at most.
     for (std::uint32_t steps = 0; steps <= layer_ && here != goal; ++steps) {
-      const Cell next = downhill(here);
+      const Cell next = downhill(here, goal);
       if (segment_free(*grid_, centre(anchor), centre(next))) {
         visible = next;
       } else {
-        if (count == capacity) return -1;
-        out[count++] = cell_centre(visible);
+        ++seen;
+        if (out != nullptr && seen % stride == 0 && stored < capacity) out[stored++] = cell_centre(visible);
         anchor = visible;
         visible = next;
       }
       here = next;
     }
-    return here == goal ? count : -1;
+    if (here != goal) return -1;
+    return out != nullptr ? stored : seen;
   }
 
- private:
   int label(int x, int y, int z) const {
     if (!s_->low.contains(x, y, z)) return 0;
     return (s_->low.blocked(x, y, z) ? 1 : 0) | (s_->high.blocked(x, y, z) ? 2 : 0);
+  }
+  void widen(const Cell& c) {
+    if (c.x < lo_.x) lo_.x = c.x;
+    if (c.y < lo_.y) lo_.y = c.y;
+    if (c.z < lo_.z) lo_.z = c.z;
+    if (c.x > hi_.x) hi_.x = c.x;
+    if (c.y > hi_.y) hi_.y = c.y;
+    if (c.z > hi_.z) hi_.z = c.z;
   }
   void set_label(const Cell& c, int v) {
     s_->low.set(c, (v & 1) != 0);
     s_->high.set(c, (v & 2) != 0);
   }
   // A face neighbour one layer closer to the goal (labels differ by one mod 3).
-  Cell downhill(const Cell& c) const {
+  // Of the many shortest face-step routes, prefer the step along the axis
+  // with the most way still to go, so the route stays near the straight
+  // line to the goal, as the Euclidean shortest path tends to.
+  Cell downhill(const Cell& c, const Cell& goal) const {
     const int l = label(c.x, c.y, c.z);
     const int want = l == 1 ? 3 : l - 1;
-    const Cell n[6] = {{c.x - 1, c.y, c.z}, {c.x + 1, c.y, c.z}, {c.x, c.y - 1, c.z},
-                       {c.x, c.y + 1, c.z}, {c.x, c.y, c.z - 1}, {c.x, c.y, c.z + 1}};
-    for (const Cell& q : n)
-      if (label(q.x, q.y, q.z) == want) return q;
-    return c;  // unreachable for a traced cell; the caller's step bound ends the loop
+    const int remaining[3] = {goal.x - c.x, goal.y - c.y, goal.z - c.z};
+    Cell best = c;
+    int best_score = INT32_MIN;
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int sign = -1; sign <= 1; sign += 2) {
+        Cell q = c;
+        (axis == 0 ? q.x : axis == 1 ? q.y : q.z) += sign;
+        if (label(q.x, q.y, q.z) != want) continue;
+        const int score = sign * remaining[axis];
+        if (score > best_score) {
+          best_score = score;
+          best = q;
+        }
+      }
+    }
+    return best;  // c itself only off the wave; the caller's step bound ends the loop
   }
   static LatticePoint centre(const Cell& c) {
     return LatticePoint{c.x * kLatticeScale, c.y * kLatticeScale, c.z * kLatticeScale};
@@ -117,6 +158,8 @@ class GuideWave {
 
   const Grid* grid_ = nullptr;
   GuideScratch<Grid>* s_ = nullptr;
+  Cell lo_{0, 0, 0};  // bounding box of the labelled cells
+  Cell hi_{0, 0, 0};
   std::uint32_t layer_ = 0;
   bool done_ = true;
   bool reached_start_ = false;

@@ -23,6 +23,7 @@ struct Params {
   bool refine_gbest;                // string-pull gbest once per iteration (local search)
   std::uint32_t max_evaluations;    // hard cap on fitness evaluations, 0 = none beyond the iteration cap
   std::uint16_t guide_after;        // iterations without a free path before a guide route is sought (0 = never)
+  bool guide_first;                 // trace the guide route before the swarm and start one particle on it
 };
 
 // Limits enforced by Planner::start; they keep every loop's bound small and visible.
@@ -53,18 +54,21 @@ constexpr Params paper_preset() {
       false,   // refine_gbest
       0,       // max_evaluations
       0,       // guide_after
+      false,   // guide_first
   };
 }
 
 // The project's default: the paper's algorithm plus a straight-line seed
-// particle, local refinement of gbest (string-pulling and pattern moves),
-// and, when the swarm has no free path after a few iterations and the caller
-// gave scratch memory, a guide route (guide_path.hpp) to restart from.
+// particle and local refinement of gbest (string-pulling and pattern moves).
+// When the caller lends scratch memory (Planner::Scratch, two bit grids), a
+// guide route (guide_path.hpp) is traced first and seeds a second particle;
+// it also proves an unreachable goal. Without scratch the swarm runs alone.
 constexpr Params tuned_preset() {
   Params p = paper_preset();
   p.straight_line_particle = true;
   p.refine_gbest = true;
   p.guide_after = 5;
+  p.guide_first = true;
   return p;
 }
 

@@ -50,9 +50,9 @@ class Planner {
 
   // Validates everything and sets up the swarm; no evaluation happens yet.
   // On failure the planner is left not started and the status says why.
-  // `scratch` (optional, may be null) lets the search fall back to a guide
-  // route when the swarm finds no free path (Params::guide_after); it must
-  // stay valid until the search ends.
+  // `scratch` (optional, may be null) lets the search trace a guide route
+  // (Params::guide_first, or guide_after as a fallback when the swarm has no
+  // free path); it must stay valid until the search ends.
   Status start(const Grid& grid, const Cell& start_cell, const Cell& goal_cell, const Params& params,
                std::uint32_t seed, Scratch* scratch = nullptr) {
     phase_ = Phase::kIdle;
@@ -78,7 +78,13 @@ class Planner {
     stall_since_ = 0;
     stall_reference_ = -1.0F;
     gbest_cost_ = PathCost{UINT32_MAX, 0.0F};
+    guide_seeded_ = false;
     phase_ = Phase::kInit;
+    if (scratch_ != nullptr && params_.guide_first) {
+      guide_tried_ = true;
+      wave_.begin(*grid_, goal_cell_, *scratch_);
+      phase_ = Phase::kGuide;
+    }
     return Status::kOk;
   }
 
@@ -178,10 +184,14 @@ class Planner {
 
   // --- one unit of work each ---------------------------------------------
 
+  int guide_particle() const { return params_.particles > 1 ? 1 : 0; }
+
   void init_particle(int k) {
     Waypoints& x = x_[k];
     const int n = params_.waypoints;
-    if (params_.straight_line_particle && k == 0) {
+    if (guide_seeded_ && k == guide_particle()) {
+      // Already placed on the guide route by finish_guide().
+    } else if (params_.straight_line_particle && k == 0) {
       for (int i = 0; i < n; ++i) {
         const float f = static_cast<float>(i + 1) / static_cast<float>(n + 1);
         x.col(i) = start_ + f * (goal_ - start_);
@@ -286,7 +296,8 @@ class Planner {
   // The guide wave has ended: seed gbest with its route, or stop when it
   // proved that no route exists.
   void finish_guide() {
-    phase_ = Phase::kSwarm;
+    const bool before_swarm = !has_gbest();
+    phase_ = before_swarm ? Phase::kInit : Phase::kSwarm;
     cursor_ = 0;
     if (!wave_.reached_start()) {
       proven_unreachable_ = true;
@@ -295,7 +306,13 @@ class Planner {
     }
     Vec3 turns[static_cast<std::size_t>(MaxWaypoints)];
     const int m = wave_.turning_points(start_cell_, goal_cell_, turns, params_.waypoints);
-    if (m < 0) return;  // more turns than the particle has waypoints: the swarm goes on alone
+    if (m < 0) return;  // not traced (cannot happen once the start is reached)
+    if (before_swarm) {
+      // guide_first: the route becomes one particle's starting position.
+      spread_along(turns, m, x_[guide_particle()]);
+      guide_seeded_ = true;
+      return;
+    }
     Waypoints guide;
     spread_along(turns, m, guide);
     ++evaluations_;
@@ -486,6 +503,7 @@ class Planner {
   Cell start_cell_{0, 0, 0};
   Cell goal_cell_{0, 0, 0};
   bool guide_tried_ = false;
+  bool guide_seeded_ = false;
   bool proven_unreachable_ = false;
   Params params_{};
   Xorshift32 rng_{};
