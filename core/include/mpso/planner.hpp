@@ -233,7 +233,7 @@ class Planner {
     }
     settle(x);
     ++evaluations_;
-    cost_[k] = evaluate(x);
+    cost_[k] = evaluate(x, pbest_cost_[k].blocked_cells);  // worse than pbest: no need to finish
     improved_[k] = cost_[k] < pbest_cost_[k];
     if (improved_[k]) {
       pbest_[k] = x;
@@ -260,8 +260,9 @@ class Planner {
     for (int h = 0; h < kHalvings; ++h) {
       Vec3 candidate = target;
       snap(candidate);
-      if (local_cost(prev, candidate, next) < before) {
-        accept_refinement(i, candidate);
+      const PathCost after = local_cost(prev, candidate, next, before.blocked_cells);
+      if (after < before) {
+        accept_refinement(i, candidate, before, after);
         return;
       }
       target = 0.5F * (target + here);
@@ -273,8 +274,9 @@ class Planner {
         candidate(a) = candidate(a) + static_cast<float>(sign) * step;
         clamp_to_grid(candidate);
         snap(candidate);
-        if (local_cost(prev, candidate, next) < before) {
-          accept_refinement(i, candidate);
+        const PathCost after = local_cost(prev, candidate, next, before.blocked_cells);
+        if (after < before) {
+          accept_refinement(i, candidate, before, after);
           step_[i] = step < kMaxPatternStep ? 2.0F * step : kMaxPatternStep;
           return;
         }
@@ -283,10 +285,13 @@ class Planner {
     step_[i] = step > kLatticeStep ? 0.5F * step : kLatticeStep;
   }
 
-  void accept_refinement(int i, const Vec3& p) {
+  // The moved waypoint changes two segments only: the blocked count follows
+  // from their local costs (the same per-segment counts evaluate() makes);
+  // the length is re-summed in evaluate()'s order so it has the same bits.
+  void accept_refinement(int i, const Vec3& p, const PathCost& before, const PathCost& after) {
     Waypoints trial = gbest_;
     trial.col(i) = p;
-    const PathCost total = evaluate(trial);
+    const PathCost total{gbest_cost_.blocked_cells - before.blocked_cells + after.blocked_cells, path_length(trial)};
     if (total < gbest_cost_) {
       gbest_ = trial;
       gbest_cost_ = total;
@@ -469,22 +474,45 @@ class Planner {
     return (lattice + kLatticeScale / 2) >> 8;  // floor((lattice + 128) / 256); v >= 0 here
   }
 
-  PathCost evaluate(const Waypoints& x) const {
+  // Cost of a whole path. Once more than `cap` blocked cells are found the
+  // walk stops early and the (partial) cost returned is certain to compare
+  // worse than any cost with at most `cap` blocked cells; below the cap the
+  // result is exact.
+  PathCost evaluate(const Waypoints& x, std::uint32_t cap = UINT32_MAX - kMaxBlockedPerSegment) const {
     PathCost total{0U, 0.0F};
     Vec3 prev = start_;
     for (int i = 0; i <= params_.waypoints; ++i) {
       const Vec3 next = i == params_.waypoints ? goal_ : Vec3(x.col(i));
-      const PathCost c = segment_cost(*grid_, prev, next, kMaxBlockedPerSegment);
+      const std::uint32_t room = cap - total.blocked_cells + 1U;
+      const PathCost c = segment_cost(*grid_, prev, next, room < kMaxBlockedPerSegment ? room : kMaxBlockedPerSegment);
       total.blocked_cells += c.blocked_cells;
       total.length = total.length + c.length;
+      if (total.blocked_cells > cap) return total;
       prev = next;
     }
     return total;
   }
 
-  PathCost local_cost(const Vec3& a, const Vec3& b, const Vec3& c) const {
-    const PathCost ab = segment_cost(*grid_, a, b, kMaxBlockedPerSegment);
-    const PathCost bc = segment_cost(*grid_, b, c, kMaxBlockedPerSegment);
+  // The length part of evaluate(), summed in the same order (so the same bits).
+  float path_length(const Waypoints& x) const {
+    float length = 0.0F;
+    Vec3 prev = start_;
+    for (int i = 0; i <= params_.waypoints; ++i) {
+      const Vec3 next = i == params_.waypoints ? goal_ : Vec3(x.col(i));
+      length = length + segment_length(prev, next);
+      prev = next;
+    }
+    return length;
+  }
+
+  // Cost of the two segments a-b-c, counted per segment as evaluate() does;
+  // a segment stops counting past `cap` blocked cells (the result then
+  // compares worse than any cost with at most `cap`).
+  PathCost local_cost(const Vec3& a, const Vec3& b, const Vec3& c,
+                      std::uint32_t cap = kMaxBlockedPerSegment) const {
+    const std::uint32_t stop = cap < kMaxBlockedPerSegment ? cap + 1U : kMaxBlockedPerSegment;
+    const PathCost ab = segment_cost(*grid_, a, b, stop);
+    const PathCost bc = segment_cost(*grid_, b, c, stop);
     return PathCost{ab.blocked_cells + bc.blocked_cells, ab.length + bc.length};
   }
 

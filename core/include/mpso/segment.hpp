@@ -126,8 +126,20 @@ std::uint32_t count_blocked_cells(const Grid& grid, const LatticePoint& a, const
     if (w[1].time < t) t = w[1].time;
     if (w[2].time < t) t = w[2].time;
     if (t > end_time) break;  // also ends the walk when no axis moves
-    // Every axis reaching a boundary at time t: the event point touches the
-    // cells on both sides of it on those axes.
+    // The common event: one axis crosses a face while the others stay inside
+    // one cell; the only new cell is the one entered.
+    const int crossings = (w[0].time == t ? 1 : 0) + (w[1].time == t ? 1 : 0) + (w[2].time == t ? 1 : 0);
+    const int axis = w[0].time == t ? 0 : (w[1].time == t ? 1 : 2);
+    const int o1 = axis == 0 ? 1 : 0;
+    const int o2 = axis == 2 ? 1 : 2;
+    if (crossings == 1 && w[o1].lo == w[o1].hi && w[o2].lo == w[o2].hi) {
+      w[axis].lo = w[axis].hi = w[axis].lo + w[axis].step;
+      w[axis].time += w[axis].time_step;
+      if (grid.blocked(w[0].lo, w[1].lo, w[2].lo) && ++found >= stop_after) return found;
+      continue;
+    }
+    // Otherwise every axis reaching a boundary at time t: the event point
+    // touches the cells on both sides of it on those axes.
     bool crossing[3];
     std::int32_t lo[3], hi[3], before[3];
     for (int i = 0; i < 3; ++i) {
@@ -163,9 +175,29 @@ bool segment_free(const Grid& grid, const Vec3& a, const Vec3& b) {
   return segment_free(grid, la, lb);
 }
 
+// A point touches 1, 2, 4 or 8 cells (inside one, or on a face, edge or
+// corner); it is free when all of them are. Same rule as a zero-length segment.
+template <class Grid>
+bool point_free(const Grid& grid, const LatticePoint& p) {
+  constexpr std::int32_t S = kLatticeScale;
+  const std::int32_t u[3] = {p.x + S / 2, p.y + S / 2, p.z + S / 2};
+  std::int32_t lo[3], hi[3];
+  for (int i = 0; i < 3; ++i) {
+    if (u[i] <= 0) return false;  // on or beyond the volume's lower face
+    hi[i] = u[i] / S;
+    lo[i] = u[i] % S == 0 ? hi[i] - 1 : hi[i];
+  }
+  for (std::int32_t z = lo[2]; z <= hi[2]; ++z)
+    for (std::int32_t y = lo[1]; y <= hi[1]; ++y)
+      for (std::int32_t x = lo[0]; x <= hi[0]; ++x)
+        if (grid.blocked(x, y, z)) return false;  // also true beyond the upper faces
+  return true;
+}
+
 template <class Grid>
 bool point_free(const Grid& grid, const Vec3& p) {
-  return segment_free(grid, p, p);
+  LatticePoint lp{};
+  return to_lattice(p, lp) && point_free(grid, lp);
 }
 
 }  // namespace mpso
