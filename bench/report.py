@@ -81,7 +81,8 @@ def summarise(rows):
         "worst": max(ratios) if ratios else None,
         "evals": statistics.median([num(r, "evals") for r in rows]) if rows else None,
         "time": statistics.median([num(r, "time_ms") for r in rows]) if rows else None,
-        "cpu": statistics.median([num(r, "cpu_ms") for r in rows]) if rows and "cpu_ms" in rows[0] and rows[0]["cpu_ms"] not in ("", None) else None,
+        "cpu": statistics.median([num(r, "cpu_ms") for r in rows if r.get("cpu_ms") not in ("", None)])
+        if any(r.get("cpu_ms") not in ("", None) for r in rows) else None,
         "mem": statistics.median([num(r, "mem_bytes") for r in rows]) if rows else None,
         "mem_kind": rows[0]["mem_kind"] if rows else "",
     }
@@ -221,8 +222,8 @@ def main():
 
     # headline table
     md.append("## Headline: every planner on every family\n")
-    md.append("| family | planner | success | length / Theta* mean | worst | evaluations (median) | time ms (median) | memory |")
-    md.append("|---|---|---|---|---|---|---|---|")
+    md.append("| family | planner | success | length / Theta* mean | worst | evaluations (median) | wall ms (median) | CPU ms (median) | memory |")
+    md.append("|---|---|---|---|---|---|---|---|---|")
     for g in groups:
         if g.startswith("scaling"):
             continue
@@ -236,8 +237,8 @@ def main():
             else:
                 succ = "%d/%d" % (s["success"], s["n"])
             mem = "%s %s" % (fmt_bytes(s["mem"]), s["mem_kind"]) if s["mem_kind"] != "rss" else "see memory table"
-            md.append("| %s | %s | %s | %s | %s | %s | %s | %s |" % (
-                g, p, succ, fmt(s["mean"]), fmt(s["worst"]), "%.0f" % s["evals"], fmt_ms(s["time"]), mem))
+            md.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                g, p, succ, fmt(s["mean"]), fmt(s["worst"]), "%.0f" % s["evals"], fmt_ms(s["time"]), fmt_ms(s["cpu"]), mem))
     md.append("")
 
     # paper vs tuned
@@ -333,8 +334,8 @@ def main():
         md.append("## Scaling: time and memory against grid edge (urban worlds)\n")
         md.append("![time](scaling_time.svg)\n\n![memory](scaling_memory.svg)\n")
         edges = sorted({int(r["edge"]) for r in sc})
-        md.append("| edge | cells | planner | success | time ms median | memory (median) | peak RSS growth |")
-        md.append("|---|---|---|---|---|---|---|")
+        md.append("| edge | cells | planner | success | length / Theta* | wall ms | CPU ms | memory (median) | peak RSS growth |")
+        md.append("|---|---|---|---|---|---|---|---|---|")
         memmap = {(int(m["edge"]), m["planner"]): int(m["rss_growth_bytes"]) for m in memory if m["family"] == "scaling"}
         tser = defaultdict(list)
         mser = defaultdict(list)
@@ -344,16 +345,14 @@ def main():
                 if not rows:
                     continue
                 s = summarise(rows)
-                md.append("| %d | %d | %s | %d/%d | %s | %s %s | %s |" % (
-                    e, e ** 3, p, s["success"], s["n"], fmt_ms(s["time"]), fmt_bytes(s["mem"]), s["mem_kind"],
-                    fmt_bytes(memmap.get((e, p)))))
-                tser[p].append((e, s["time"]))
+                md.append("| %d | %d | %s | %d/%d | %s | %s | %s | %s %s | %s |" % (
+                    e, e ** 3, p, s["success"], s["n"], fmt(s["mean"]), fmt_ms(s["time"]), fmt_ms(s["cpu"]),
+                    fmt_bytes(s["mem"]), s["mem_kind"], fmt_bytes(memmap.get((e, p)))))
+                tser[p].append((e, s["cpu"] if s["cpu"] is not None else s["time"]))
                 mser[p + " (counted)" if p != "mpso-tuned" else p + " (static)"].append((e, s["mem"]))
-                if (e, p) in memmap and memmap[(e, p)] > 0:
-                    mser[p + " RSS"].append((e, memmap[(e, p)]))
         md.append("")
         svg_line_chart(os.path.join(res, "scaling_time.svg"), "Planning time vs grid edge (urban worlds)",
-                       "grid edge (cells)", "time (ms, log)", [(p, s) for p, s in tser.items()], logx=True, logy=True)
+                       "grid edge (cells)", "CPU time per plan (ms, log)", [(p, s) for p, s in tser.items()], logx=True, logy=True)
         svg_line_chart(os.path.join(res, "scaling_memory.svg"), "Memory vs grid edge (urban worlds)",
                        "grid edge (cells)", "bytes (log)", [(p, s) for p, s in mser.items()], logx=True, logy=True)
         # crossover

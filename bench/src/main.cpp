@@ -53,6 +53,7 @@ struct Config {
   int urban = 50;
   int walls = 50;
   int sealed = 5;
+  int first = 0;  // seed of the first generated world per family and size
   int walls_max_edge = 64;   // walls at 128^3 cost Theta* minutes per world
   int sealed_max_edge = 64;  // a sealed goal makes the grid searches fill the whole world
   int movingai_stride = 100;  // every K-th row; 0 = skip
@@ -81,7 +82,7 @@ void usage() {
   std::fprintf(stderr,
                "usage: mpso-bench [--quick] [--out DIR] [--families paper,urban,walls,sealed,movingai,scaling]\n"
                "                  [--sizes 25,64,128] [--urban N] [--walls N] [--sealed N] [--repeats R]\n"
-               "                  [--walls-max-edge E] [--sealed-max-edge E]\n"
+               "                  [--first SEED] [--walls-max-edge E] [--sealed-max-edge E]\n"
                "                  [--movingai-stride K] [--movingai-limit N] [--movingai-max-optimal L] [--movingai-dir DIR]\n"
                "                  [--scaling N] [--scaling-sizes 25,...,256] [--budgets 1,10,100] [--no-ompl]\n"
                "                  [--guide-max-cells C] [--no-progress]\n");
@@ -611,6 +612,7 @@ int main(int argc, char** argv) {
     else if (a == "--urban") cfg.urban = std::atoi(next().c_str());
     else if (a == "--walls") cfg.walls = std::atoi(next().c_str());
     else if (a == "--sealed") cfg.sealed = std::atoi(next().c_str());
+    else if (a == "--first") cfg.first = std::atoi(next().c_str());
     else if (a == "--repeats") cfg.repeats = std::max(1, std::atoi(next().c_str()));
     else if (a == "--movingai-stride") cfg.movingai_stride = std::atoi(next().c_str());
     else if (a == "--movingai-limit") cfg.movingai_limit = std::atoi(next().c_str());
@@ -663,7 +665,7 @@ int main(int argc, char** argv) {
       if (fam == "walls" && n > cfg.walls_max_edge) continue;
       if (fam == "sealed" && n > cfg.sealed_max_edge) continue;
       const int count = fam == "urban" ? cfg.urban : fam == "walls" ? cfg.walls : cfg.sealed;
-      for (int k = 0; k < count; ++k) {
+      for (int k = cfg.first; k < cfg.first + count; ++k) {
         Job j;
         if (!generate(fam, n, static_cast<std::uint32_t>(k), j.w)) break;
         j.seed = static_cast<std::uint32_t>(k + 1);
