@@ -33,10 +33,10 @@
 #ifndef MPSO_FUZZ_PENDING
 #define MPSO_FUZZ_PENDING 0
 #endif
-// MPSO_FUZZ_GUIDE=1 also drives the guide route (Params::guide_after and the
-// scratch argument of Planner::start), for a core that has them.
+// MPSO_FUZZ_GUIDE (default on) also drives the guide route: Params::guide_after
+// and the scratch argument of Planner::start (a GuideScratch half the time).
 #ifndef MPSO_FUZZ_GUIDE
-#define MPSO_FUZZ_GUIDE 0
+#define MPSO_FUZZ_GUIDE 1
 #endif
 
 namespace {

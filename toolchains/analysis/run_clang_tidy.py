@@ -2,7 +2,8 @@
 """clang-tidy over core/ and port/ (issue 5), with a reviewed baseline.
 
 Runs clang-tidy (config: /.clang-tidy) on
-  * every port/ translation unit in <build>/compile_commands.json,
+  * every core/ and port/ translation unit in <build>/compile_commands.json
+    (the C API, the front end, ...),
   * host_tests/hardening/instantiate_core.cpp, which explicitly instantiates
     the whole header-only core, and
   * the plain C files of port/common and port/posix (host compilable, not in
@@ -42,7 +43,7 @@ def units(build):
     seen, out = set(), []
     for entry in db:
         r = rel(entry["file"])
-        if (r.startswith("port/") or r == "host_tests/hardening/instantiate_core.cpp") and r not in seen:
+        if (r.startswith(("core/", "port/")) or r == "host_tests/hardening/instantiate_core.cpp") and r not in seen:
             seen.add(r)
             out.append((r, ["-p", build]))
     for sub in ("port/common", "port/posix"):
