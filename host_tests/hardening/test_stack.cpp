@@ -5,7 +5,8 @@
 // mark. An empty job on the same kind of thread is measured first and
 // subtracted (glibc keeps the thread's TCB and static TLS at the top of a
 // caller-supplied stack). "Full plan" = load a paper world, inflate it,
-// prove reachability, and plan with each preset and several seeds.
+// prove reachability, and plan with each preset and several seeds, with the
+// guide route's scratch given (guide_after = 1).
 //
 // The documented bounds (README, hardening report) hold for optimised builds
 // without sanitizers (the host preset: gcc -O3, x86-64); other builds only
@@ -39,7 +40,7 @@ namespace {
 
 // Documented bounds, bytes of stack below the thread's entry (host, x86-64, gcc -O3).
 constexpr std::size_t kPaperPlanStackBound = 2048;  // Planner<25^3 grid, 10 particles, 8 waypoints>
-constexpr std::size_t kLargePlanStackBound = 3072;  // Planner<64^3 grid, 32 particles, 64 waypoints>
+constexpr std::size_t kLargePlanStackBound = 4096;  // Planner<64^3 grid, 32 particles, 64 waypoints>
 
 constexpr std::size_t kStackBytes = 512U * 1024U;
 constexpr unsigned char kPaint = 0xA5U;
@@ -53,9 +54,11 @@ using LargePlanner = mpso::Planner<LargeGrid, 32, 64>;
 PaperGrid g_paper_grid;
 PaperGrid g_paper_scratch;
 PaperPlanner g_paper_planner;
+PaperPlanner::Scratch g_paper_guide;
 LargeGrid g_large_grid;
 LargeGrid g_large_scratch;
 LargePlanner g_large_planner;
+LargePlanner::Scratch g_large_guide;
 int g_sink = 0;  // results, so nothing is optimised away
 
 struct Job {
@@ -89,7 +92,8 @@ std::size_t painted_depth(void (*job)()) {
 void empty_job() { g_sink = g_sink + 1; }
 
 template <class Grid, class Planner>
-void full_plans(Grid& grid, Grid& scratch, Planner& planner, std::uint32_t seeds, std::uint16_t iterations) {
+void full_plans(Grid& grid, Grid& scratch, Planner& planner, typename Planner::Scratch& guide, std::uint32_t seeds,
+                std::uint16_t iterations) {
   for (const mpso::EnvironmentSpec* env : {&mpso::kPaperEnv1, &mpso::kPaperEnv2}) {
     for (int pi = 0; pi < 3; ++pi) {
       for (std::uint32_t seed = 1; seed <= seeds; ++seed) {
@@ -100,15 +104,16 @@ void full_plans(Grid& grid, Grid& scratch, Planner& planner, std::uint32_t seeds
         p.particles = static_cast<std::uint16_t>(Planner::kMaxParticles);
         p.waypoints = static_cast<std::uint16_t>(Planner::kMaxWaypoints);
         p.max_iterations = iterations;
-        g_sink += static_cast<int>(planner.plan(grid, env->start, env->goal, p, seed));
+        p.guide_after = 1;  // with the guide route's scratch: its wave and tracing are on the stack too
+        g_sink += static_cast<int>(planner.plan(grid, env->start, env->goal, p, seed, &guide));
         g_sink += static_cast<int>(planner.best_point(1).x());
       }
     }
   }
 }
 
-void paper_job() { full_plans(g_paper_grid, g_paper_scratch, g_paper_planner, 3U, 40U); }
-void large_job() { full_plans(g_large_grid, g_large_scratch, g_large_planner, 1U, 10U); }
+void paper_job() { full_plans(g_paper_grid, g_paper_scratch, g_paper_planner, g_paper_guide, 3U, 40U); }
+void large_job() { full_plans(g_large_grid, g_large_scratch, g_large_planner, g_large_guide, 1U, 10U); }
 
 void check_depth(const char* what, void (*job)(), std::size_t bound) {
   const std::size_t base = painted_depth(empty_job);

@@ -13,6 +13,7 @@ namespace {
 StackGrid g_grid;
 StackGrid g_scratch;
 StackPlanner g_planner;
+StackPlanner::Scratch g_guide;
 }  // namespace
 
 extern "C" int mpso_stack_root(unsigned seed) {
@@ -22,6 +23,6 @@ extern "C" int mpso_stack_root(unsigned seed) {
     return -1;
   }
   const mpso::Status s =
-      g_planner.plan(g_grid, mpso::kPaperEnv2.start, mpso::kPaperEnv2.goal, mpso::tuned_preset(), seed);
+      g_planner.plan(g_grid, mpso::kPaperEnv2.start, mpso::kPaperEnv2.goal, mpso::tuned_preset(), seed, &g_guide);
   return static_cast<int>(s) + static_cast<int>(g_planner.best_point(1).x());
 }
