@@ -267,22 +267,22 @@ class Planner {
       }
       target = 0.5F * (target + here);
     }
-    const float step = step_[i];
+    const float pattern_step = step_[i];
     for (int a = 0; a < 3; ++a) {
       for (int sign = -1; sign <= 1; sign += 2) {
         Vec3 candidate = here;
-        candidate(a) = candidate(a) + static_cast<float>(sign) * step;
+        candidate(a) = candidate(a) + static_cast<float>(sign) * pattern_step;
         clamp_to_grid(candidate);
         snap(candidate);
         const PathCost after = local_cost(prev, candidate, next, before.blocked_cells);
         if (after < before) {
           accept_refinement(i, candidate, before, after);
-          step_[i] = step < kMaxPatternStep ? 2.0F * step : kMaxPatternStep;
+          step_[i] = pattern_step < kMaxPatternStep ? 2.0F * pattern_step : kMaxPatternStep;
           return;
         }
       }
     }
-    step_[i] = step > kLatticeStep ? 0.5F * step : kLatticeStep;
+    step_[i] = pattern_step > kLatticeStep ? 0.5F * pattern_step : kLatticeStep;
   }
 
   // The moved waypoint changes two segments only: the blocked count follows
