@@ -4,12 +4,14 @@
 // trick, so the route can be traced back without storing distances), then
 // traced from the start and pulled straight by line-of-sight checks.
 //
-// Memory: the caller's GuideScratch, two bit grids of the world's capacity.
-// Work: one sweep per wave layer over the bounding box of the wave so far
-// (layers <= route length in face steps), one layer per call so a planner
-// can spread it over ticks.
+// Memory: the caller's GuideScratch, three bit grids of the world's capacity.
+// Work: each reached cell is expanded once (six neighbour tests), plus one
+// byte-wise scan per wave layer of the z-slab the wave covers (layers <=
+// route length in face steps); one layer per call so a planner can spread
+// it over ticks.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "mpso/cell.hpp"
@@ -22,8 +24,9 @@ namespace mpso {
 
 template <class Grid>
 struct GuideScratch {
-  Grid low;   // label bit 0
-  Grid high;  // label bit 1; label 0 = not reached, 1..3 = (distance mod 3) + 1
+  Grid low;       // label bit 0
+  Grid high;      // label bit 1; label 0 = not reached, 1..3 = (distance mod 3) + 1
+  Grid frontier;  // cells labelled by the last layer: only they can grow the wave
 };
 
 template <class Grid>
@@ -36,7 +39,9 @@ class GuideWave {
     const Cell e = grid.extent();
     s_->low.reset(e.x, e.y, e.z);
     s_->high.reset(e.x, e.y, e.z);
+    s_->frontier.reset(e.x, e.y, e.z);
     set_label(goal, 1);
+    s_->frontier.set(goal);
     lo_ = goal;
     hi_ = goal;
     layer_ = 0;
@@ -54,19 +59,38 @@ class GuideWave {
     const Cell lo = lo_, hi = hi_;
     // Each cell of the last layer labels its free, unlabelled face neighbours.
     // Cells labelled now carry `to`, never `from`, so they do not spread twice.
+    // The last layer (label `from` and still on the frontier) is found eight
+    // cells at a time from the bits, within the z-slab of the bounding box.
+    const std::uint8_t* low = s_->low.raw_bits();
+    const std::uint8_t* high = s_->high.raw_bits();
+    const std::uint8_t* front = s_->frontier.raw_bits();
+    const std::size_t first = Grid::linear_index(0, 0, lo.z) / 8U;
+    const std::size_t last = (Grid::linear_index(Grid::kCapacityX - 1, Grid::kCapacityY - 1, hi.z)) / 8U;
+    constexpr auto kRow = static_cast<std::size_t>(Grid::kCapacityX);
+    constexpr auto kPlane = kRow * static_cast<std::size_t>(Grid::kCapacityY);
     bool grew = false;
-    for (int z = lo.z; z <= hi.z; ++z)
-      for (int y = lo.y; y <= hi.y; ++y)
-        for (int x = lo.x; x <= hi.x; ++x) {
-          if (label(x, y, z) != from) continue;
-          const Cell n[6] = {{x - 1, y, z}, {x + 1, y, z}, {x, y - 1, z}, {x, y + 1, z}, {x, y, z - 1}, {x, y, z + 1}};
-          for (const Cell& q : n) {
-            if (grid_->blocked(q) || label(q.x, q.y, q.z) != 0) continue;
-            set_label(q, to);
-            widen(q);
-            grew = true;
-          }
+    for (std::size_t byte = first; byte <= last; ++byte) {
+      const auto l = static_cast<unsigned>((from & 1) != 0 ? low[byte] : static_cast<std::uint8_t>(~low[byte]));
+      const auto h = static_cast<unsigned>((from & 2) != 0 ? high[byte] : static_cast<std::uint8_t>(~high[byte]));
+      const unsigned match = l & h & static_cast<unsigned>(front[byte]);
+      if (match == 0U) continue;
+      for (unsigned bit = 0; bit < 8U; ++bit) {
+        if ((match & (1U << bit)) == 0U) continue;
+        const std::size_t i = byte * 8U + bit;
+        const auto x = static_cast<int>(i % kRow);
+        const auto y = static_cast<int>((i / kRow) % static_cast<std::size_t>(Grid::kCapacityY));
+        const auto z = static_cast<int>(i / kPlane);
+        s_->frontier.set(x, y, z, false);
+        const Cell n[6] = {{x - 1, y, z}, {x + 1, y, z}, {x, y - 1, z}, {x, y + 1, z}, {x, y, z - 1}, {x, y, z + 1}};
+        for (const Cell& q : n) {
+          if (grid_->blocked(q) || label(q.x, q.y, q.z) != 0) continue;
+          set_label(q, to);
+          s_->frontier.set(q);
+          widen(q);
+          grew = true;
         }
+      }
+    }
     ++layer_;
     reached_start_ = label(start.x, start.y, start.z) != 0;
     done_ = reached_start_ || !grew;

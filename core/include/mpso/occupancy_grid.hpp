@@ -113,6 +113,13 @@ class OccupancyGrid {
     return Status::kOk;
   }
 
+  // Raw storage for word-at-a-time scans: bit (i % 8) of byte i / 8 is the
+  // cell with linear index i = linear_index(x, y, z). Cells of the capacity
+  // outside the extent have their bits clear unless set() was called before a
+  // smaller reset() (reset clears everything).
+  constexpr const std::uint8_t* raw_bits() const { return bits_; }
+  static constexpr std::size_t linear_index(int x, int y, int z) { return index(x, y, z); }
+
   // Number of occupied cells inside the extent.
   std::size_t occupied_count() const {
     std::size_t n = 0;

@@ -60,7 +60,7 @@ constexpr Params paper_preset() {
 
 // The project's default: the paper's algorithm plus a straight-line seed
 // particle and local refinement of gbest (string-pulling and pattern moves).
-// When the caller lends scratch memory (Planner::Scratch, two bit grids), a
+// When the caller lends scratch memory (Planner::Scratch, three bit grids), a
 // guide route (guide_path.hpp) is traced first and seeds a second particle;
 // it also proves an unreachable goal. Without scratch the swarm runs alone.
 constexpr Params tuned_preset() {
