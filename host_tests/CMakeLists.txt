@@ -90,6 +90,12 @@ foreach(part IN LISTS MPSO_TEST_PARTS)
   endif()
 endforeach()
 
+# Grids are zero bytes when default-constructed, so a static grid costs RAM
+# only (.bss), never flash for a .data image.
+add_test(NAME core_static_grids_in_bss
+  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJECT=$<TARGET_OBJECTS:mpso_core_freestanding_check>
+          -DSYMBOLS=g_grid,g_scratch -P ${CMAKE_CURRENT_SOURCE_DIR}/check_in_bss.cmake)
+
 # The check itself must be able to fail: it rejects an object that allocates.
 add_library(mpso_allocator_canary OBJECT allocator_canary.cpp)
 add_test(NAME core_allocator_check_rejects_canary

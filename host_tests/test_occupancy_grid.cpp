@@ -1,5 +1,7 @@
 #include <doctest/doctest.h>
 
+#include <cstring>
+
 #include "mpso/occupancy_grid.hpp"
 #include "mpso/xorshift.hpp"
 
@@ -13,6 +15,14 @@ TEST_CASE("grid storage is one bit per cell") {
   CHECK(Grid25::kByteCount == 1954U);
   CHECK(sizeof(Grid25) == 1954U + sizeof(mpso::Cell) + 2U);  // bits, extent, padding
   CHECK(Small::kByteCount == 14U);
+}
+
+TEST_CASE("a default grid is all zero bytes, so static grids go to .bss, not .data") {
+  // A constant-initialised static holds exactly the constructor's bytes.
+  static const Small g{};
+  unsigned char expected[sizeof(Small)] = {};
+  CHECK(std::memcmp(&g, expected, sizeof(Small)) == 0);
+  CHECK(g.extent() == mpso::Cell{7, 5, 3});  // and still means the full capacity
 }
 
 TEST_CASE("set, test and clear cells; outside the extent is blocked") {

@@ -14,7 +14,7 @@ class CountingGrid {
  public:
   explicit CountingGrid(const Grid& grid) : grid_(&grid) {}
 
-  const mpso::Cell& extent() const { return grid_->extent(); }
+  mpso::Cell extent() const { return grid_->extent(); }
   bool contains(int x, int y, int z) const { return grid_->contains(x, y, z); }
   bool contains(const mpso::Cell& c) const { return grid_->contains(c); }
   bool blocked(int x, int y, int z) const {

@@ -35,7 +35,7 @@ class OccupancyGrid {
   // nothing) when an extent is below 1 or above the capacity.
   Status reset(int ex, int ey, int ez) {
     if (ex < 1 || ey < 1 || ez < 1 || ex > NX || ey > NY || ez > NZ) return Status::kInvalidExtent;
-    extent_ = Cell{ex, ey, ez};
+    unused_ = Cell{NX - ex, NY - ey, NZ - ez};
     clear();
     return Status::kOk;
   }
@@ -44,10 +44,10 @@ class OccupancyGrid {
     for (std::size_t i = 0; i < kByteCount; ++i) bits_[i] = 0U;
   }
 
-  constexpr const Cell& extent() const { return extent_; }
+  constexpr Cell extent() const { return Cell{NX - unused_.x, NY - unused_.y, NZ - unused_.z}; }
 
   constexpr bool contains(int x, int y, int z) const {
-    return x >= 0 && y >= 0 && z >= 0 && x < extent_.x && y < extent_.y && z < extent_.z;
+    return x >= 0 && y >= 0 && z >= 0 && x < NX - unused_.x && y < NY - unused_.y && z < NZ - unused_.z;
   }
   constexpr bool contains(const Cell& c) const { return contains(c.x, c.y, c.z); }
 
@@ -74,9 +74,10 @@ class OccupancyGrid {
 
   // Marks an inclusive box, clipped to the extent; an inverted box marks nothing.
   void fill_box(const CellBox& box, bool occupied = true) {
-    const int x0 = clamp_lo(box.min.x), x1 = clamp_hi(box.max.x, extent_.x);
-    const int y0 = clamp_lo(box.min.y), y1 = clamp_hi(box.max.y, extent_.y);
-    const int z0 = clamp_lo(box.min.z), z1 = clamp_hi(box.max.z, extent_.z);
+    const Cell ext = extent();
+    const int x0 = clamp_lo(box.min.x), x1 = clamp_hi(box.max.x, ext.x);
+    const int y0 = clamp_lo(box.min.y), y1 = clamp_hi(box.max.y, ext.y);
+    const int z0 = clamp_lo(box.min.z), z1 = clamp_hi(box.max.z, ext.z);
     for (int z = z0; z <= z1; ++z)
       for (int y = y0; y <= y1; ++y)
         for (int x = x0; x <= x1; ++x) set(x, y, z, occupied);
@@ -90,10 +91,11 @@ class OccupancyGrid {
     if (clearance < 0 || clearance > kMaxLine) return Status::kInvalidParameter;
     if (clearance == 0) return Status::kOk;
     bool line[static_cast<std::size_t>(kMaxLine)];
+    const Cell ext = extent();
     for (int axis = 0; axis < 3; ++axis) {
-      const int len = axis == 0 ? extent_.x : axis == 1 ? extent_.y : extent_.z;
-      const int na = axis == 0 ? extent_.y : extent_.x;
-      const int nb = axis == 2 ? extent_.y : extent_.z;
+      const int len = axis == 0 ? ext.x : axis == 1 ? ext.y : ext.z;
+      const int na = axis == 0 ? ext.y : ext.x;
+      const int nb = axis == 2 ? ext.y : ext.z;
       for (int b = 0; b < nb; ++b) {
         for (int a = 0; a < na; ++a) {
           for (int i = 0; i < len; ++i) line[i] = occupied_on_line(axis, i, a, b);
@@ -123,9 +125,10 @@ class OccupancyGrid {
   // Number of occupied cells inside the extent.
   std::size_t occupied_count() const {
     std::size_t n = 0;
-    for (int z = 0; z < extent_.z; ++z)
-      for (int y = 0; y < extent_.y; ++y)
-        for (int x = 0; x < extent_.x; ++x) n += blocked(x, y, z) ? 1U : 0U;
+    const Cell ext = extent();
+    for (int z = 0; z < ext.z; ++z)
+      for (int y = 0; y < ext.y; ++y)
+        for (int x = 0; x < ext.x; ++x) n += blocked(x, y, z) ? 1U : 0U;
     return n;
   }
 
@@ -146,7 +149,9 @@ class OccupancyGrid {
     else set(a, b, i);
   }
 
-  Cell extent_{NX, NY, NZ};
+  // Capacity minus extent, so that a default grid (full extent, all free) is
+  // all zero bytes and a static grid lands in .bss, not in flash-backed .data.
+  Cell unused_{0, 0, 0};
   std::uint8_t bits_[kByteCount]{};
 };
 

@@ -71,6 +71,17 @@ class Planner {
     for (int i = 0; i < MaxWaypoints; ++i) step_[i] = 1.0F;
     const Cell e = grid.extent();
     upper_ = Vec3(static_cast<float>(e.x - 1), static_cast<float>(e.y - 1), static_cast<float>(e.z - 1));
+    // Random particles start in the S-D box grown by half the S-D distance
+    // (at least 4 cells), clipped to the grid: on a big map with a short
+    // route, uniform over the whole grid would start them far from it.
+    const float margin_raw = 0.5F * segment_length(start_, goal_);
+    const float margin = margin_raw > 4.0F ? margin_raw : 4.0F;
+    for (int a = 0; a < 3; ++a) {
+      const float lo = (start_(a) < goal_(a) ? start_(a) : goal_(a)) - margin;
+      const float hi = (start_(a) > goal_(a) ? start_(a) : goal_(a)) + margin;
+      init_lo_(a) = lo > 0.0F ? lo : 0.0F;
+      init_hi_(a) = hi < upper_(a) ? hi : upper_(a);
+    }
     iteration_ = 0;
     evaluations_ = 0;
     cursor_ = 0;
@@ -198,7 +209,7 @@ class Planner {
       }
     } else {
       for (int i = 0; i < n; ++i)
-        for (int a = 0; a < 3; ++a) x(a, i) = rng_.uniform(0.0F, upper_(a));
+        for (int a = 0; a < 3; ++a) x(a, i) = rng_.uniform(init_lo_(a), init_hi_(a));
       sort_along_route(x);
     }
     for (int i = 0; i < n; ++i)
@@ -538,6 +549,8 @@ class Planner {
   Vec3 start_{Vec3::Zero()};
   Vec3 goal_{Vec3::Zero()};
   Vec3 upper_{Vec3::Zero()};  // largest cell-centre coordinate on each axis
+  Vec3 init_lo_{Vec3::Zero()};  // box of the random initial waypoints
+  Vec3 init_hi_{Vec3::Zero()};
 
   Waypoints x_[static_cast<std::size_t>(MaxParticles)];      // positions
   Waypoints v_[static_cast<std::size_t>(MaxParticles)];      // velocities

@@ -1,0 +1,17 @@
+# Fails unless every named static object of the core's check object is in .bss
+# (zero-initialised: no flash copy, no start-up copy loop). SYMBOLS: comma-separated.
+execute_process(COMMAND ${NM} ${OBJECT} OUTPUT_VARIABLE table RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "nm failed on ${OBJECT}")
+endif()
+string(REPLACE "," ";" SYMBOLS "${SYMBOLS}")
+foreach(sym IN LISTS SYMBOLS)
+  if(NOT table MATCHES "[ \t]([a-zA-Z])[ \t]+[^\n]*${sym}")
+    message(FATAL_ERROR "symbol ${sym} not found in ${OBJECT}")
+  endif()
+  string(REGEX MATCH "[ \t]([a-zA-Z])[ \t]+[^\n]*${sym}" line "${table}")
+  if(NOT CMAKE_MATCH_1 MATCHES "^[bB]$")
+    message(FATAL_ERROR "${sym} is in section type '${CMAKE_MATCH_1}', not .bss: ${line}")
+  endif()
+  message(STATUS "${sym}: .bss")
+endforeach()
