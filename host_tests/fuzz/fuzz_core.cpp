@@ -9,8 +9,8 @@
 // and every input that ever crashed as a ctest.
 //
 // MPSO_FUZZ_PENDING (a bit mask) enables the checks of known core bugs that
-// are not fixed yet (see host_tests/fuzz/README.md); they are off in CI until
-// the fixes land: 2 = F2 stale path, 4 = F3 lattice overflow.
+// are not fixed yet (see host_tests/fuzz/README.md); none is pending now
+// (F2 stale path and F3 lattice overflow are fixed and always checked).
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -313,9 +313,7 @@ void run_planner(Input& in, const Grid& g, Planner& pl) {
   if (st != Status::kOk) {
     require(pl.status() == Status::kNotStarted, "refused start leaves the planner not started");
     require(pl.step(1) == Status::kNotStarted, "step() after a refused start: kNotStarted");
-#if (MPSO_FUZZ_PENDING & 2) != 0
-    require(!pl.best_cost().feasible(), "PENDING F2: refused start still offers the previous plan as feasible");
-#endif
+    require(!pl.best_cost().feasible(), "F2: a refused start must not offer the previous plan as feasible");
     return;
   }
   require(pl.status() == Status::kRunning, "started planner is running");
@@ -390,13 +388,7 @@ void run_segments(Input& in, const Grid& g) {
     const auto coord = [&in](int extent) {
       const std::uint8_t how = in.u8();
       if ((how & 0xF0U) == 0xF0U) {
-        std::int32_t v = in.i32();
-#if (MPSO_FUZZ_PENDING & 4) == 0
-        // F3 (pending): count_blocked_cells adds half a cell to int32 lattice
-        // coordinates, which overflows near INT32_MAX. Keep clear of it until fixed.
-        v /= 256;
-#endif
-        return v;
+        return in.i32();  // any int32 lattice coordinate, INT32_MIN and INT32_MAX included (F3, fixed)
       }
       if ((how & 0xF0U) == 0xE0U) return in.range(0, extent - 1) * mpso::kLatticeScale;  // cell centres
       if ((how & 0xF0U) == 0xD0U) return in.range(0, extent) * mpso::kLatticeScale - mpso::kLatticeScale / 2;  // faces

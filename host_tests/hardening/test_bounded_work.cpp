@@ -299,10 +299,9 @@ TEST_CASE("every status value has a message, a name, and a call that produces it
   }
 }
 
-// Known core bug F2 (hardening report): a refused start() leaves the previous
-// plan readable as a feasible path. Marked should_fail until the fix lands;
-// when it does, this test "unexpectedly passes": remove the decorator.
-TEST_CASE("KNOWN BUG F2: a refused start() must not leave a feasible old path behind" * doctest::should_fail()) {
+// F2 (found by fuzzing, fixed): a refused start() used to leave the previous
+// plan readable as a feasible path, possibly from another grid.
+TEST_CASE("F2: a refused start() must not leave a feasible old path behind") {
   REQUIRE(mpso::load_environment(mpso::kPaperEnv1, g_grid) == Status::kOk);
   REQUIRE(g_planner.plan(g_grid, mpso::kPaperEnv1.start, mpso::kPaperEnv1.goal, mpso::tuned_preset(), 1U) ==
           Status::kOk);

@@ -56,6 +56,7 @@ class Planner {
   Status start(const Grid& grid, const Cell& start_cell, const Cell& goal_cell, const Params& params,
                std::uint32_t seed, Scratch* scratch = nullptr) {
     phase_ = Phase::kIdle;
+    gbest_cost_ = PathCost{UINT32_MAX, 0.0F};  // a refused start leaves no path behind
     const Status s = validate(grid, start_cell, goal_cell, params);
     if (s != Status::kOk) return s;
     grid_ = &grid;
@@ -108,7 +109,7 @@ class Planner {
       switch (phase_) {
         case Phase::kInit:
           init_particle(cursor_);
-          if (++cursor_ == params_.particles) finish_iteration_work(/*count=*/false);
+          if (++cursor_ == params_.particles) finish_iteration_work(/*count_iteration=*/false);
           break;
         case Phase::kSwarm:
           move_particle(cursor_);
@@ -458,10 +459,10 @@ class Planner {
       Cell best{0, 0, 0};
       for (int dz = -r; dz <= r; ++dz)
         for (int dy = -r; dy <= r; ++dy)
-          for (int dx = -r; dx <= r; ++dx) {
-            const bool on_shell = dx == -r || dx == r || dy == -r || dy == r || dz == -r || dz == r;
+          // Inside the shell's y/z faces every x is on the shell; elsewhere only x = -r and x = r.
+          for (int dx = -r; dx <= r; dx += (dy == -r || dy == r || dz == -r || dz == r) ? 1 : 2 * r) {
             const Cell q{c.x + dx, c.y + dy, c.z + dz};
-            if (!on_shell || grid_->blocked(q)) continue;
+            if (grid_->blocked(q)) continue;
             const float ex = static_cast<float>(q.x) - p.x();
             const float ey = static_cast<float>(q.y) - p.y();
             const float ez = static_cast<float>(q.z) - p.z();
@@ -555,9 +556,9 @@ class Planner {
   Waypoints x_[static_cast<std::size_t>(MaxParticles)];      // positions
   Waypoints v_[static_cast<std::size_t>(MaxParticles)];      // velocities
   Waypoints pbest_[static_cast<std::size_t>(MaxParticles)];  // particle bests
-  PathCost cost_[static_cast<std::size_t>(MaxParticles)];
-  PathCost pbest_cost_[static_cast<std::size_t>(MaxParticles)];
-  bool improved_[static_cast<std::size_t>(MaxParticles)];    // last move improved pbest: adaptive inertia keeps momentum
+  PathCost cost_[static_cast<std::size_t>(MaxParticles)]{};
+  PathCost pbest_cost_[static_cast<std::size_t>(MaxParticles)]{};
+  bool improved_[static_cast<std::size_t>(MaxParticles)]{};    // last move improved pbest: adaptive inertia keeps momentum
   float step_[static_cast<std::size_t>(MaxWaypoints)];  // pattern-move step per gbest waypoint, cells
   Waypoints gbest_{Waypoints::Zero()};
   PathCost gbest_cost_{UINT32_MAX, 0.0F};

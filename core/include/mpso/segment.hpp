@@ -53,7 +53,10 @@ std::uint32_t count_in_box(const Grid& grid, const std::int32_t lo[3], const std
 // Upper bound on the boundary events of one segment on the lattice, for the
 // documentation of bounded work: sum over axes of (|span| / 256 + 1), plus one.
 constexpr std::uint32_t max_segment_events(std::int32_t span_x, std::int32_t span_y, std::int32_t span_z) {
-  const auto a = [](std::int32_t s) { return static_cast<std::uint32_t>((s < 0 ? -s : s) / kLatticeScale + 1); };
+  const auto a = [](std::int32_t s) {
+    const std::int64_t m = s < 0 ? -std::int64_t{s} : std::int64_t{s};  // no overflow at INT32_MIN
+    return static_cast<std::uint32_t>(m / kLatticeScale + 1);
+  };
   return a(span_x) + a(span_y) + a(span_z) + 1U;
 }
 
@@ -63,14 +66,22 @@ template <class Grid>
 std::uint32_t count_blocked_cells(const Grid& grid, const LatticePoint& a, const LatticePoint& b,
                                   std::uint32_t stop_after) {
   constexpr std::int32_t S = kLatticeScale;
-  const std::int32_t p0[3] = {a.x + S / 2, a.y + S / 2, a.z + S / 2};
-  const std::int32_t p1[3] = {b.x + S / 2, b.y + S / 2, b.z + S / 2};
-  const std::int32_t ext[3] = {grid.extent().x, grid.extent().y, grid.extent().z};
+  // Shifted by half a cell in 64 bits: any int32 lattice point is accepted
+  // (and far ones are simply outside) without signed overflow.
+  const std::int64_t q0[3] = {std::int64_t{a.x} + S / 2, std::int64_t{a.y} + S / 2, std::int64_t{a.z} + S / 2};
+  const std::int64_t q1[3] = {std::int64_t{b.x} + S / 2, std::int64_t{b.y} + S / 2, std::int64_t{b.z} + S / 2};
+  const Cell extent = grid.extent();
+  const std::int32_t ext[3] = {extent.x, extent.y, extent.z};
   // Both ends strictly inside the volume, or the segment touches an outside cell.
   for (int i = 0; i < 3; ++i) {
     const std::int64_t limit = static_cast<std::int64_t>(ext[i]) * S;
-    if (p0[i] <= 0 || p1[i] <= 0 || p0[i] >= limit || p1[i] >= limit) return 1U;
+    if (q0[i] <= 0 || q1[i] <= 0 || q0[i] >= limit || q1[i] >= limit) return 1U;
   }
+  // Inside the volume every coordinate fits in int32 (capacity <= 8192 cells).
+  const std::int32_t p0[3] = {static_cast<std::int32_t>(q0[0]), static_cast<std::int32_t>(q0[1]),
+                              static_cast<std::int32_t>(q0[2])};
+  const std::int32_t p1[3] = {static_cast<std::int32_t>(q1[0]), static_cast<std::int32_t>(q1[1]),
+                              static_cast<std::int32_t>(q1[2])};
 
   std::int64_t span[3];
   for (int i = 0; i < 3; ++i) {
@@ -180,17 +191,19 @@ bool segment_free(const Grid& grid, const Vec3& a, const Vec3& b) {
 template <class Grid>
 bool point_free(const Grid& grid, const LatticePoint& p) {
   constexpr std::int32_t S = kLatticeScale;
-  const std::int32_t u[3] = {p.x + S / 2, p.y + S / 2, p.z + S / 2};
+  const std::int64_t u[3] = {std::int64_t{p.x} + S / 2, std::int64_t{p.y} + S / 2, std::int64_t{p.z} + S / 2};
+  const Cell extent = grid.extent();
+  const std::int64_t ext[3] = {extent.x, extent.y, extent.z};
   std::int32_t lo[3], hi[3];
   for (int i = 0; i < 3; ++i) {
-    if (u[i] <= 0) return false;  // on or beyond the volume's lower face
-    hi[i] = u[i] / S;
+    if (u[i] <= 0 || u[i] >= ext[i] * S) return false;  // on or beyond a face of the volume
+    hi[i] = static_cast<std::int32_t>(u[i] / S);
     lo[i] = u[i] % S == 0 ? hi[i] - 1 : hi[i];
   }
   for (std::int32_t z = lo[2]; z <= hi[2]; ++z)
     for (std::int32_t y = lo[1]; y <= hi[1]; ++y)
       for (std::int32_t x = lo[0]; x <= hi[0]; ++x)
-        if (grid.blocked(x, y, z)) return false;  // also true beyond the upper faces
+        if (grid.blocked(x, y, z)) return false;
   return true;
 }
 
