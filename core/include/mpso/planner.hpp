@@ -100,9 +100,13 @@ class Planner {
     return Status::kOk;
   }
 
-  // Does at most `budget` evaluations of work (budget >= 1), then returns
-  // kRunning, or the final status: kOk with a collision-free best path, or
-  // kNoPathFound. Before a successful start(): kNotStarted.
+  // Does at most `budget` units of work, then returns kRunning or the final
+  // status: kOk (collision-free best path), kNoPathFound, or kUnreachable
+  // (proven by the guide wave). A unit is one fitness evaluation or one
+  // refinement trial (both counted in progress().evaluations), or one layer of
+  // the guide wave (counted as none); so evaluations grow by at most `budget`.
+  // step(0) does nothing. Before a successful start(): kNotStarted. The grid
+  // must not change while a search runs.
   Status step(std::uint32_t budget) {
     if (phase_ == Phase::kIdle) return Status::kNotStarted;
     for (std::uint32_t used = 0; used < budget && phase_ != Phase::kDone; ++used) {
