@@ -24,6 +24,7 @@ struct Params {
   std::uint32_t max_evaluations;    // hard cap on fitness evaluations, 0 = none beyond the iteration cap
   std::uint16_t guide_after;        // iterations without a free path before a guide route is sought (0 = never)
   bool guide_first;                 // trace the guide route before the swarm and start one particle on it
+  bool guide_diagonal;              // also trace a wave of all 26 moves: a second route, another particle
 };
 
 // Limits enforced by Planner::start; they keep every loop's bound small and visible.
@@ -55,20 +56,23 @@ constexpr Params paper_preset() {
       0,       // max_evaluations
       0,       // guide_after
       false,   // guide_first
+      false,   // guide_diagonal
   };
 }
 
 // The project's default: the paper's algorithm plus a straight-line seed
 // particle and local refinement of gbest (string-pulling and pattern moves).
-// When the caller lends scratch memory (Planner::Scratch, three bit grids), a
-// guide route (guide_path.hpp) is traced first and seeds a second particle;
-// it also proves an unreachable goal. Without scratch the swarm runs alone.
+// When the caller lends scratch memory (Planner::Scratch, three bit planes),
+// two guide routes (guide_path.hpp: a face-move wave and a 26-move wave) are
+// traced first and seed the second and third particles; the first wave also
+// proves an unreachable goal. Without scratch the swarm runs alone.
 constexpr Params tuned_preset() {
   Params p = paper_preset();
   p.straight_line_particle = true;
   p.refine_gbest = true;
   p.guide_after = 5;
   p.guide_first = true;
+  p.guide_diagonal = true;
   return p;
 }
 

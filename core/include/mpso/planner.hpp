@@ -90,7 +90,8 @@ class Planner {
     stall_since_ = 0;
     stall_reference_ = -1.0F;
     gbest_cost_ = PathCost{UINT32_MAX, 0.0F};
-    guide_seeded_ = false;
+    guide_seeded_ = 0;
+    guide_pass_ = 0;
     phase_ = Phase::kInit;
     if (scratch_ != nullptr && params_.guide_first) {
       guide_tried_ = true;
@@ -200,12 +201,18 @@ class Planner {
 
   // --- one unit of work each ---------------------------------------------
 
-  int guide_particle() const { return params_.particles > 1 ? 1 : 0; }
+  // Guide pass p (0: face wave, 1: diagonal wave) seeds particle p + 1.
+  int guide_particle(int pass) const { return params_.particles > pass + 1 ? pass + 1 : 0; }
+  bool guide_seeded(int k) const {
+    for (int pass = 0; pass < guide_seeded_; ++pass)
+      if (k == guide_particle(pass)) return true;
+    return false;
+  }
 
   void init_particle(int k) {
     Waypoints& x = x_[k];
     const int n = params_.waypoints;
-    if (guide_seeded_ && k == guide_particle()) {
+    if (guide_seeded(k)) {
       // Already placed on the guide route by finish_guide().
     } else if (params_.straight_line_particle && k == 0) {
       for (int i = 0; i < n; ++i) {
@@ -329,19 +336,28 @@ class Planner {
     const int m = wave_.turning_points(start_cell_, goal_cell_, turns, params_.waypoints);
     if (m < 0) return;  // not traced (cannot happen once the start is reached)
     if (before_swarm) {
-      // guide_first: the route becomes one particle's starting position.
-      spread_along(turns, m, x_[guide_particle()]);
-      guide_seeded_ = true;
+      // guide_first: each route becomes one particle's starting position.
+      spread_along(turns, m, x_[guide_particle(guide_pass_)]);
+      guide_seeded_ = guide_pass_ + 1;
+    } else {
+      Waypoints guide;
+      spread_along(turns, m, guide);
+      ++evaluations_;
+      offer_gbest(guide, evaluate(guide));
+    }
+    // The face wave's and the diagonal wave's routes often go different ways
+    // round a building; the swarm keeps whichever is shorter.
+    if (guide_pass_ == 0 && params_.guide_diagonal && (!before_swarm || params_.particles > 2)) {
+      guide_pass_ = 1;
+      wave_.begin(*grid_, goal_cell_, *scratch_, GuideMoves::kAll);
+      phase_ = Phase::kGuide;
       return;
     }
-    Waypoints guide;
-    spread_along(turns, m, guide);
-    ++evaluations_;
-    offer_gbest(guide, evaluate(guide));
-    // Restart the swarm around the route.
+    if (before_swarm) return;
+    // Restart the swarm around the best route.
     for (int k = 0; k < params_.particles; ++k) {
       for (int i = 0; i < params_.waypoints; ++i)
-        for (int a = 0; a < 3; ++a) x_[k](a, i) = guide(a, i) + rng_.uniform(-1.0F, 1.0F);
+        for (int a = 0; a < 3; ++a) x_[k](a, i) = gbest_(a, i) + rng_.uniform(-1.0F, 1.0F);
       settle(x_[k]);
     }
   }
@@ -547,7 +563,8 @@ class Planner {
   Cell start_cell_{0, 0, 0};
   Cell goal_cell_{0, 0, 0};
   bool guide_tried_ = false;
-  bool guide_seeded_ = false;
+  int guide_seeded_ = 0;  // guide passes whose route seeds a particle
+  int guide_pass_ = 0;
   bool proven_unreachable_ = false;
   Params params_{};
   Xorshift32 rng_{};

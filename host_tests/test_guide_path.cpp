@@ -1,0 +1,166 @@
+#include <doctest/doctest.h>
+
+#include <cstdint>
+
+#include "mpso/guide_path.hpp"
+#include "mpso/occupancy_grid.hpp"
+#include "mpso/xorshift.hpp"
+#include "support/path_validator.hpp"
+
+namespace {
+
+// An odd capacity (rows not byte-aligned) with a smaller extent in use, so
+// both the bit addressing and the extent edges are exercised.
+using Grid = mpso::OccupancyGrid<13, 11, 9>;
+constexpr int kEx = 12, kEy = 10, kEz = 9;
+
+// Reference BFS over the same moves, written the plain way: distances in an
+// array, a queue of cells, the move rule spelled out per neighbour.
+struct Reference {
+  static constexpr int kCells = kEx * kEy * kEz;
+  int dist[kCells];
+  int queue[kCells];
+  static int at(int x, int y, int z) { return (z * kEy + y) * kEx + x; }
+
+  // A move is allowed when every cell of its bounding box is free.
+  static bool move_free(const Grid& g, const mpso::Cell& c, int dx, int dy, int dz) {
+    for (int x = 0; x <= (dx != 0 ? 1 : 0); ++x)
+      for (int y = 0; y <= (dy != 0 ? 1 : 0); ++y)
+        for (int z = 0; z <= (dz != 0 ? 1 : 0); ++z)
+          if (g.blocked(c.x + x * dx, c.y + y * dy, c.z + z * dz)) return false;
+    return true;
+  }
+
+  int distance(const Grid& g, const mpso::Cell& from, const mpso::Cell& to, bool all_moves) {
+    for (int& d : dist) d = -1;
+    int head = 0, tail = 0;
+    dist[at(from.x, from.y, from.z)] = 0;
+    queue[tail++] = at(from.x, from.y, from.z);
+    while (head < tail) {
+      const int i = queue[head++];
+      const mpso::Cell c{i % kEx, (i / kEx) % kEy, i / (kEx * kEy)};
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int axes = (dx != 0 ? 1 : 0) + (dy != 0 ? 1 : 0) + (dz != 0 ? 1 : 0);
+            if (axes == 0 || (!all_moves && axes > 1) || !move_free(g, c, dx, dy, dz)) continue;
+            const int j = at(c.x + dx, c.y + dy, c.z + dz);
+            if (dist[j] >= 0) continue;
+            dist[j] = dist[i] + 1;
+            queue[tail++] = j;
+          }
+    }
+    return dist[at(to.x, to.y, to.z)];
+  }
+};
+
+void random_world(Grid& g, mpso::Xorshift32& rng, float density) {
+  REQUIRE(g.reset(kEx, kEy, kEz) == mpso::Status::kOk);
+  for (int z = 0; z < kEz; ++z)
+    for (int y = 0; y < kEy; ++y)
+      for (int x = 0; x < kEx; ++x)
+        if (rng.uniform() < density) g.set(x, y, z);
+}
+
+mpso::Cell random_free_cell(const Grid& g, mpso::Xorshift32& rng) {
+  for (;;) {
+    const mpso::Cell c{static_cast<int>(rng.next_u32() % kEx), static_cast<int>(rng.next_u32() % kEy),
+                       static_cast<int>(rng.next_u32() % kEz)};
+    if (!g.blocked(c)) return c;
+  }
+}
+
+bool free_for_validator(const Grid& g, const mpso::Vec3& a, const mpso::Vec3& b) {
+  const int extent[3] = {kEx, kEy, kEz};
+  const double pa[3] = {a.x(), a.y(), a.z()}, pb[3] = {b.x(), b.y(), b.z()};
+  return mpso_test::brute_force_segment_free([&](int x, int y, int z) { return g.blocked(x, y, z); }, extent, pa, pb);
+}
+
+Grid g_grid;
+mpso::GuideScratch<Grid> g_scratch;
+Reference g_reference;
+
+}  // namespace
+
+TEST_CASE("guide wave: distances and reachability match a plain BFS, both kinds of move") {
+  mpso::Xorshift32 rng(2026U);
+  mpso::GuideWave<Grid> wave;
+  int reached = 0, unreached = 0, differ = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    random_world(g_grid, rng, trial % 3 == 0 ? 0.68F : 0.25F);
+    const mpso::Cell start = random_free_cell(g_grid, rng);
+    const mpso::Cell goal = random_free_cell(g_grid, rng);
+    int by_kind[2] = {0, 0};
+    for (int kind = 0; kind < 2; ++kind) {
+      const bool all = kind == 1;
+      const int expected = g_reference.distance(g_grid, goal, start, all);
+      wave.begin(g_grid, goal, g_scratch, all ? mpso::GuideMoves::kAll : mpso::GuideMoves::kFaces);
+      while (wave.grow(start)) {
+      }
+      CAPTURE(trial);
+      CAPTURE(kind);
+      REQUIRE(wave.reached_start() == (expected >= 0));
+      if (expected >= 0) CHECK(wave.layers() == static_cast<std::uint32_t>(expected));
+      by_kind[kind] = expected;
+    }
+    // A box-free diagonal move has a face route through its box: same cells reachable.
+    CHECK((by_kind[0] >= 0) == (by_kind[1] >= 0));
+    if (by_kind[0] >= 0) {
+      ++reached;
+      CHECK(by_kind[1] <= by_kind[0]);
+      differ += by_kind[1] < by_kind[0] ? 1 : 0;
+    } else {
+      ++unreached;
+    }
+  }
+  // The worlds must cover both outcomes, and diagonal moves must matter.
+  CHECK(reached > 10);
+  CHECK(unreached > 3);
+  CHECK(differ > 10);
+}
+
+TEST_CASE("guide route: turning points give a free path when they fit, and stay inside the capacity") {
+  mpso::Xorshift32 rng(77U);
+  mpso::GuideWave<Grid> wave;
+  int checked = 0, trimmed = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    random_world(g_grid, rng, 0.3F);
+    const mpso::Cell start = random_free_cell(g_grid, rng);
+    const mpso::Cell goal = random_free_cell(g_grid, rng);
+    for (int kind = 0; kind < 2; ++kind) {
+      wave.begin(g_grid, goal, g_scratch, kind == 1 ? mpso::GuideMoves::kAll : mpso::GuideMoves::kFaces);
+      while (wave.grow(start)) {
+      }
+      mpso::Vec3 turns[32];
+      const int m = wave.turning_points(start, goal, turns, 32);
+      if (!wave.reached_start()) {
+        CHECK(m == -1);
+        continue;
+      }
+      REQUIRE(m >= 0);
+      REQUIRE(m < 32);
+      // Every leg of start, turns..., goal is free under the independent check.
+      mpso::Vec3 prev = mpso::cell_centre(start);
+      for (int i = 0; i <= m; ++i) {
+        const mpso::Vec3 next = i < m ? turns[i] : mpso::cell_centre(goal);
+        CAPTURE(trial);
+        CAPTURE(i);
+        CHECK(free_for_validator(g_grid, prev, next));
+        prev = next;
+      }
+      ++checked;
+      // With less room, exactly `capacity` of the same turns come back, in order.
+      if (m >= 3) {
+        mpso::Vec3 fewer[2];
+        REQUIRE(wave.turning_points(start, goal, fewer, 2) == 2);
+        int k = 0;
+        for (int i = 0; i < m && k < 2; ++i)
+          if (turns[i] == fewer[k]) ++k;
+        CHECK(k == 2);
+        ++trimmed;
+      }
+    }
+  }
+  CHECK(checked > 40);
+  CHECK(trimmed > 5);
+}
