@@ -31,9 +31,9 @@ namespace mpso {
 // Bit planes in the grid's linear cell order (Grid::linear_index).
 template <class Grid>
 struct GuideScratch {
-  std::uint8_t low[Grid::kByteCount];       // label bit 0
-  std::uint8_t high[Grid::kByteCount];      // label bit 1; label 0 = not reached, 1..3 = (distance mod 3) + 1
-  std::uint8_t frontier[Grid::kByteCount];  // cells labelled by the last layer: only they can grow the wave
+  std::uint8_t low[Grid::kByteCount]{};       // label bit 0
+  std::uint8_t high[Grid::kByteCount]{};      // label bit 1; label 0 = not reached, 1..3 = (distance mod 3) + 1
+  std::uint8_t frontier[Grid::kByteCount]{};  // cells labelled by the last layer: only they can grow the wave
 };
 
 enum class GuideMoves : std::uint8_t { kFaces, kAll };
