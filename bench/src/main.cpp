@@ -351,7 +351,7 @@ MpsoTrace run_mpso(const World& w, const G& cg, const std::string& name, const m
                    std::uint32_t seed, int repeats, const Refs& refs, int edge, bool traced) {
   using P = mpso::Planner<G, NP, NW>;
   static P planner;  // static storage: the planner is large for the stack on small targets, as on the host
-  // The guide-route fallback needs two scratch bit grids; only lent when the preset uses it.
+  // The guide routes need the scratch (three bit planes of the grid's size); only lent when the preset uses it.
   const mpso::Cell e = cg.extent();
   const bool lend = params.guide_after != 0U &&
                     static_cast<double>(e.x) * static_cast<double>(e.y) * static_cast<double>(e.z) <= g_guide_max_cells;
@@ -384,7 +384,7 @@ MpsoTrace run_mpso(const World& w, const G& cg, const std::string& name, const m
   r.evals = pr.evaluations;
   r.time_ms = median(times);
   r.cpu_ms = median(cpus);
-  r.mem_bytes = sizeof(P) + exact_grid_bytes(cg) * (scratch != nullptr ? 3U : 1U);  // grid (+ 2 scratch grids)
+  r.mem_bytes = sizeof(P) + exact_grid_bytes(cg) * (scratch != nullptr ? 4U : 1U);  // grid (+ 3 scratch planes)
   r.mem_kind = "static";
   r.iterations = pr.iteration;
   r.stop = stop_name(pr.stop_reason);
@@ -503,7 +503,7 @@ void run_world(const World& w, const mb::BitGrid& bg, const G& cg, const Config&
     measure("mpso-tuned", [&] {
       static PT p;
       (void)p.plan(cg, w.start, w.goal, kTuned, seed, lend ? &guide_scratch<G>() : nullptr);
-    }, sizeof(PT) + exact_grid_bytes(cg) * (lend ? 3U : 1U));
+    }, sizeof(PT) + exact_grid_bytes(cg) * (lend ? 4U : 1U));
 #if MPSO_BENCH_HAVE_OMPL
     if (cfg.ompl)
       for (const mb::OmplPlanner p : mb::kOmplPlanners)

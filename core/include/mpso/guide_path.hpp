@@ -114,10 +114,10 @@ class GuideWave {
         const std::size_t i = byte * 8U + bit;
         const Cell c = cell_of(i);
         const std::uint32_t free = free_around(c);
+        const std::uint32_t unlabelled = ~labelled_around(c, i);
         for (const int d : kOffsets) {
-          if (!allowed(d, free)) continue;
+          if ((unlabelled & (1U << d)) == 0U || !allowed(d, free)) continue;
           const std::size_t q = i + offset(d);  // in the extent: allowed() saw it free
-          if (bit_of(s_->low, q) || bit_of(s_->high, q)) continue;
           set_label(q, to);
           set_bit(s_->frontier, q);
           const int qz = c.z + d / 9 - 1;
@@ -172,19 +172,7 @@ class GuideWave {
   std::uint32_t free_around(const Cell& c) const {
     const std::uint8_t* occupied = grid_->raw_bits();
     const std::size_t i = index(c);
-    if (moves_ == GuideMoves::kAll && c.x > 0 && c.y > 0 && c.z > 0 && c.x + 1 < extent_.x && c.y + 1 < extent_.y &&
-        c.z + 1 < extent_.z) {
-      // Inside: the nine rows of three cells, three bits at a time.
-      std::uint32_t occ = 0;
-      for (int row = 0; row < 9; ++row) {
-        const std::size_t j = i + offset(3 * row);  // the row's x - 1 cell
-        const std::size_t b = j >> 3U;
-        unsigned bits = occupied[b];
-        if ((j & 7U) > 5U) bits |= static_cast<unsigned>(occupied[b + 1U]) << 8U;
-        occ |= ((bits >> (j & 7U)) & 7U) << (3 * row);
-      }
-      return ~occ & ((1U << 27) - 1U) & ~(1U << 13);
-    }
+    if (all_inside(c)) return ~block_around(occupied, i) & ((1U << 27) - 1U) & ~(1U << 13);
     std::uint32_t free = 0;
     for (const int d : kOffsets) {
       if (moves_ == GuideMoves::kFaces && (kFaceBits & (1U << d)) == 0U) break;  // faces come first
@@ -193,6 +181,37 @@ class GuideWave {
       if (!bit_of(occupied, i + offset(d))) free |= 1U << d;
     }
     return free;
+  }
+
+  // Bit d set when neighbour d carries a label (as free_around(): face
+  // neighbours only for a face wave).
+  std::uint32_t labelled_around(const Cell& c, std::size_t i) const {
+    if (all_inside(c)) return block_around(s_->low, i) | block_around(s_->high, i);
+    std::uint32_t labelled = 0;
+    for (const int d : kOffsets) {
+      if (moves_ == GuideMoves::kFaces && (kFaceBits & (1U << d)) == 0U) break;  // faces come first
+      const int x = c.x + d % 3 - 1, y = c.y + (d / 3) % 3 - 1, z = c.z + d / 9 - 1;
+      if (x < 0 || y < 0 || z < 0 || x >= extent_.x || y >= extent_.y || z >= extent_.z) continue;
+      if (label(i + offset(d)) != 0) labelled |= 1U << d;
+    }
+    return labelled;
+  }
+  // A 26-move wave cell whose whole 3x3x3 neighbourhood lies in the extent.
+  bool all_inside(const Cell& c) const {
+    return moves_ == GuideMoves::kAll && c.x > 0 && c.y > 0 && c.z > 0 && c.x + 1 < extent_.x &&
+           c.y + 1 < extent_.y && c.z + 1 < extent_.z;
+  }
+  // The 27 bits of a plane around cell i, read as nine rows of three.
+  static std::uint32_t block_around(const std::uint8_t* plane, std::size_t i) {
+    std::uint32_t bits27 = 0;
+    for (int row = 0; row < 9; ++row) {
+      const std::size_t j = i + offset(3 * row);  // the row's x - 1 cell
+      const std::size_t b = j >> 3U;
+      unsigned bits = plane[b];
+      if ((j & 7U) > 5U) bits |= static_cast<unsigned>(plane[b + 1U]) << 8U;  // inside: b + 1 exists
+      bits27 |= ((bits >> (j & 7U)) & 7U) << (3 * row);
+    }
+    return bits27;
   }
 
   // One walk down the wave. With `out`, of the route's `turns` turns the k-th
