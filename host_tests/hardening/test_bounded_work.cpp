@@ -7,6 +7,8 @@
 //                      one refinement trial of one gbest waypoint;
 //   step(budget)     <= budget evaluations (step(0) does nothing);
 //   plan()           <= P + I * (P + (p.refine_gbest ? W : 0)) evaluations,
+//                      + 2 when the guide_after fallback traces its two routes
+//                      (guide_first routes are evaluated as particles: + 0),
 //                      and <= p.max_evaluations when that is not 0;
 //   iterations       <= I;
 //   one evaluation   = W + 1 segments, each reading at most
@@ -45,6 +47,7 @@ Grid g_grid;
 Grid g_scratch;
 OddGrid g_odd;
 Planner g_planner;
+Planner::Scratch g_guide;
 OddPlanner g_odd_planner;
 
 std::uint64_t plan_evaluation_bound(const Params& p) {
@@ -89,6 +92,35 @@ TEST_CASE("a plan never does more evaluations or iterations than its documented 
       }
     }
   }
+}
+
+TEST_CASE("with guide scratch: the guide routes add at most two evaluations") {
+  // A wall with one 2x2 window: the swarm alone stays blocked, so the
+  // guide_after fallback fires and offers its face-move and 26-move routes.
+  REQUIRE(g_grid.reset(25, 25, 25) == Status::kOk);
+  g_grid.fill_box(mpso::CellBox{{12, 0, 0}, {12, 24, 24}});
+  g_grid.fill_box(mpso::CellBox{{12, 3, 20}, {12, 4, 21}}, false);
+  int fallbacks = 0;
+  for (int first = 0; first < 2; ++first) {
+    for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+      Params p = mpso::tuned_preset();
+      p.guide_first = first == 1;
+      p.guide_after = 1;
+      p.max_iterations = 40;
+      p.stop_on_error_factor = seed % 2U == 0U;
+      CAPTURE(first);
+      CAPTURE(seed);
+      const Status s = g_planner.plan(g_grid, {2, 20, 2}, {22, 2, 22}, p, seed, &g_guide);
+      CHECK(s == Status::kOk);
+      const mpso::Progress pr = g_planner.progress();
+      CHECK(pr.evaluations <= plan_evaluation_bound(p) + (p.guide_first ? 0U : 2U));
+      if (!p.stop_on_error_factor) {
+        CHECK(pr.evaluations == plan_evaluation_bound(p) + (p.guide_first ? 0U : 2U));
+        fallbacks += p.guide_first ? 0 : 1;
+      }
+    }
+  }
+  CHECK(fallbacks == 2);
 }
 
 TEST_CASE("step(budget) never does more than budget evaluations") {
