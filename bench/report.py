@@ -355,17 +355,22 @@ def main():
                        "grid edge (cells)", "CPU time per plan (ms, log)", [(p, s) for p, s in tser.items()], logx=True, logy=True)
         svg_line_chart(os.path.join(res, "scaling_memory.svg"), "Memory vs grid edge (urban worlds)",
                        "grid edge (cells)", "bytes (log)", [(p, s) for p, s in mser.items()], logx=True, logy=True)
-        # crossover
+        # crossover: the smallest edge from which A* needs more than MPSO at every measured edge
         cross = None
-        for e in edges:
+        for e in reversed(edges):
             m = [num(r, "mem_bytes") for r in sc if int(r["edge"]) == e and r["planner"] == "mpso-tuned"]
             a = [num(r, "mem_bytes") for r in sc if int(r["edge"]) == e and r["planner"] == "astar"]
-            if m and a and statistics.median(a) > statistics.median(m):
-                cross = cross or e
-        md.append("Memory: MPSO's footprint is the bit grid (edge^3 / 8 bytes) plus a constant planner "
-                  "(%s); the grid searches hold per-cell search state for every cell they touch. "
-                  "The grid searches need more memory than MPSO from edge %s on (every measured edge at or above it).\n"
-                  % (fmt_bytes(min(num(r, "mem_bytes") - math.ceil(int(r["edge"]) ** 3 / 8) for r in sc if r["planner"] == "mpso-tuned")), cross))
+            if not (m and a and statistics.median(a) > statistics.median(m)):
+                break
+            cross = e
+        # With the guide scratch lent, MPSO's static bytes are the grid plus three planes of its size.
+        planner = min(num(r, "mem_bytes") - 4 * math.ceil(int(r["edge"]) ** 3 / 8) for r in sc if r["planner"] == "mpso-tuned")
+        md.append("Memory: MPSO's footprint is the bit grid (edge^3 / 8 bytes), the guide scratch (three planes of the "
+                  "same size) and a constant planner (%s); the grid searches hold per-cell search state for every cell "
+                  "they touch. %s\n"
+                  % (fmt_bytes(planner),
+                     "A* needs more memory than MPSO at every measured edge from %s on." % cross if cross is not None
+                     else "A* does not need more memory than MPSO at the largest measured edge."))
 
     if memory:
         md.append("## Memory: peak resident growth of one run in a child process\n")
