@@ -29,7 +29,7 @@ const char* cli_usage() {
          "                 [--particles N] [--waypoints N] [--max-iterations N] [--clearance K]\n"
          "                 [--scen FILE.3dscen --index K]\n"
          "SCENARIO is a JSON scenario or a Moving AI .3dmap (which needs --scen and --index).\n"
-         "The tuned preset's guide-route fallback is used on worlds of up to 256^3 cells.\n"
+         "The tuned preset's guide routes are traced on worlds of up to 256^3 cells.\n"
          "Exit status: 0 path found, 2 bad input, 3 no path (no_path or unreachable).\n";
 }
 
