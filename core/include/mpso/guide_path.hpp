@@ -207,7 +207,7 @@ class GuideWave {
     for (int row = 0; row < 9; ++row) {
       const std::size_t j = i + offset(3 * row);  // the row's x - 1 cell
       const std::size_t b = j >> 3U;
-      unsigned bits = plane[b];
+      auto bits = static_cast<unsigned>(plane[b]);
       if ((j & 7U) > 5U) bits |= static_cast<unsigned>(plane[b + 1U]) << 8U;  // inside: b + 1 exists
       bits27 |= ((bits >> (j & 7U)) & 7U) << (3 * row);
     }
@@ -287,9 +287,11 @@ class GuideWave {
     const std::ptrdiff_t o = (d % 3 - 1) + ((d / 3) % 3 - 1) * kRow + (d / 9 - 1) * kPlane;
     return static_cast<std::size_t>(o);
   }
-  static bool bit_of(const std::uint8_t* plane, std::size_t i) { return ((plane[i >> 3U] >> (i & 7U)) & 1U) != 0U; }
+  static bool bit_of(const std::uint8_t* plane, std::size_t i) {
+    return ((static_cast<unsigned>(plane[i >> 3U]) >> (i & 7U)) & 1U) != 0U;
+  }
   static void set_bit(std::uint8_t* plane, std::size_t i) {
-    plane[i >> 3U] = static_cast<std::uint8_t>(plane[i >> 3U] | (1U << (i & 7U)));
+    plane[i >> 3U] = static_cast<std::uint8_t>(static_cast<unsigned>(plane[i >> 3U]) | (1U << (i & 7U)));
   }
   int label(std::size_t i) const { return (bit_of(s_->low, i) ? 1 : 0) | (bit_of(s_->high, i) ? 2 : 0); }
   void set_label(std::size_t i, int v) {
