@@ -113,18 +113,7 @@ class GuideWave {
         if ((match & (1U << bit)) == 0U) continue;
         const std::size_t i = byte * 8U + bit;
         const Cell c = cell_of(i);
-        const std::uint32_t free = free_around(c);
-        const std::uint32_t unlabelled = ~labelled_around(c, i);
-        for (const int d : kOffsets) {
-          if ((unlabelled & (1U << d)) == 0U || !allowed(d, free)) continue;
-          const std::size_t q = i + offset(d);  // in the extent: allowed() saw it free
-          set_label(q, to);
-          set_bit(s_->frontier, q);
-          const int qz = c.z + d / 9 - 1;
-          if (qz < lo_z_) lo_z_ = qz;
-          if (qz > hi_z_) hi_z_ = qz;
-          grew = true;
-        }
+        grew = (moves_ == GuideMoves::kFaces ? spread_faces(c, i, to) : spread_all(c, i, to)) || grew;
       }
     }
     ++layer_;
@@ -161,6 +150,50 @@ class GuideWave {
   static constexpr std::uint32_t kFaceBits = (1U << 4) | (1U << 10) | (1U << 12) | (1U << 14) | (1U << 16) | (1U << 22);
 
   static constexpr detail::MoveBoxes kBoxes = detail::move_boxes();
+
+  // Labels the free, unlabelled face neighbours of cell c (linear index i);
+  // true when there was one.
+  bool spread_faces(const Cell& c, std::size_t i, int to) {
+    constexpr auto kRow = static_cast<std::size_t>(Grid::kCapacityX);
+    constexpr auto kPlane = kRow * static_cast<std::size_t>(Grid::kCapacityY);
+    // -x +x -y +y -z +z; "- n" as unsigned wrap-around, which adds correctly.
+    const std::size_t step[6] = {~std::size_t{0}, 1U, ~kRow + 1U, kRow, ~kPlane + 1U, kPlane};
+    const bool inside[6] = {c.x > 0, c.x + 1 < extent_.x, c.y > 0, c.y + 1 < extent_.y, c.z > 0, c.z + 1 < extent_.z};
+    const std::uint8_t* occupied = grid_->raw_bits();
+    bool grew = false;
+    for (int f = 0; f < 6; ++f) {
+      if (!inside[f]) continue;
+      const std::size_t q = i + step[f];
+      if (bit_of(occupied, q) || bit_of(s_->low, q) || bit_of(s_->high, q)) continue;
+      set_label(q, to);
+      set_bit(s_->frontier, q);
+      note_z(c.z + (f == 4 ? -1 : f == 5 ? 1 : 0));
+      grew = true;
+    }
+    return grew;
+  }
+
+  // The same for every neighbour whose move has a free bounding box.
+  bool spread_all(const Cell& c, std::size_t i, int to) {
+    const std::uint32_t free = free_around(c);
+    const std::uint32_t candidates = free & ~labelled_around(c, i);
+    bool grew = false;
+    for (const int d : kOffsets) {
+      const std::uint32_t box = kBoxes.bits[d];
+      if ((candidates & (1U << d)) == 0U || (free & box) != box) continue;
+      const std::size_t q = i + offset(d);  // in the extent: free_around() saw it free
+      set_label(q, to);
+      set_bit(s_->frontier, q);
+      note_z(c.z + d / 9 - 1);
+      grew = true;
+    }
+    return grew;
+  }
+
+  void note_z(int z) {
+    if (z < lo_z_) lo_z_ = z;
+    if (z > hi_z_) hi_z_ = z;
+  }
 
   bool allowed(int d, std::uint32_t free) const {
     const std::uint32_t box = kBoxes.bits[d];
