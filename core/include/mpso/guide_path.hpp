@@ -216,13 +216,12 @@ class GuideWave {
     return free;
   }
 
-  // Bit d set when neighbour d carries a label (as free_around(): face
-  // neighbours only for a face wave).
+  // Bit d set when neighbour d carries a label (26-move wave only; a face
+  // wave reads its six neighbours in spread_faces()).
   std::uint32_t labelled_around(const Cell& c, std::size_t i) const {
     if (all_inside(c)) return block_around(s_->low, i) | block_around(s_->high, i);
     std::uint32_t labelled = 0;
     for (const int d : kOffsets) {
-      if (moves_ == GuideMoves::kFaces && (kFaceBits & (1U << d)) == 0U) break;  // faces come first
       const int x = c.x + d % 3 - 1, y = c.y + (d / 3) % 3 - 1, z = c.z + d / 9 - 1;
       if (x < 0 || y < 0 || z < 0 || x >= extent_.x || y >= extent_.y || z >= extent_.z) continue;
       if (label(i + offset(d)) != 0) labelled |= 1U << d;
