@@ -6,6 +6,7 @@
 
 #include "mpso_port/platform.h"
 #include "semihosting.h"
+#include "../common/cmdline.h"
 
 extern uint32_t __stack_top;
 extern uint32_t __data_load, __data_start, __data_end;
@@ -89,18 +90,8 @@ void Reset_Handler(void) {
   /* argv from the semihosting command line (qemu -semihosting-config arg=...). */
   static char cmdline[256];
   static char* argv[16];
-  int argc = 0;
   semihost_cmdline(cmdline, sizeof cmdline);
-  char* p = cmdline;
-  while (*p != '\0' && argc < 15) {
-    while (*p == ' ') *p++ = '\0';
-    if (*p == '\0') break;
-    argv[argc++] = p;
-    while (*p != '\0' && *p != ' ') ++p;
-  }
-  static char fallback_name[] = "program";
-  if (argc == 0) argv[argc++] = fallback_name;
-  argv[argc] = NULL;
+  const int argc = mpso_port_split_cmdline(cmdline, argv, 16);
   platform_exit(main(argc, argv));
 }
 

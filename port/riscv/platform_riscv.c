@@ -5,6 +5,7 @@
 #include <stdint.h>
 
 #include "mpso_port/platform.h"
+#include "../common/cmdline.h"
 
 enum { kSysWrite0 = 0x04, kSysGetCmdline = 0x15, kSysExitExtended = 0x20 };
 #define ADP_STOPPED_APPLICATION_EXIT 0x20026U
@@ -97,20 +98,10 @@ void mpso_port_riscv_main(void) {
   static char cmdline[256];
   static char* argv[16];
   uintptr_t block[2] = {(uintptr_t)cmdline, sizeof cmdline - 1U};
-  int argc = 0;
   if (semihost_call(kSysGetCmdline, block) == 0U) {
     cmdline[block[1] < sizeof cmdline ? block[1] : sizeof cmdline - 1U] = '\0';
-    char* p = cmdline;
-    while (*p != '\0' && argc < 15) {
-      while (*p == ' ') *p++ = '\0';
-      if (*p == '\0') break;
-      argv[argc++] = p;
-      while (*p != '\0' && *p != ' ') ++p;
-    }
   }
-  static char fallback_name[] = "program";
-  if (argc == 0) argv[argc++] = fallback_name;
-  argv[argc] = NULL;
+  const int argc = mpso_port_split_cmdline(cmdline, argv, 16);
   semihost_exit(main(argc, argv));
 }
 
