@@ -179,8 +179,7 @@ class GuideWave {
     const std::uint32_t candidates = free & ~labelled_around(c, i);
     bool grew = false;
     for (const int d : kOffsets) {
-      const std::uint32_t box = kBoxes.bits[d];
-      if ((candidates & (1U << d)) == 0U || (free & box) != box) continue;
+      if ((candidates & (1U << d)) == 0U || !allowed(d, free)) continue;
       const std::size_t q = i + offset(d);  // in the extent: free_around() saw it free
       set_label(q, to);
       set_bit(s_->frontier, q);
