@@ -333,6 +333,21 @@ std::size_t exact_grid_bytes(const G& g) {
   return (static_cast<std::size_t>(e.x) * static_cast<std::size_t>(e.y) * static_cast<std::size_t>(e.z) + 7U) / 8U;
 }
 
+// Whether a preset gets the guide scratch (three bit planes of the grid's
+// size) on this grid: only when it uses it, and only up to --guide-max-cells.
+template <class G>
+bool lends_scratch(const G& cg, const mpso::Params& params) {
+  const mpso::Cell e = cg.extent();
+  return params.guide_after != 0U &&
+         static_cast<double>(e.x) * static_cast<double>(e.y) * static_cast<double>(e.z) <= g_guide_max_cells;
+}
+
+// The core's whole footprint: the planner, an exact-fit grid and, when lent, the scratch planes.
+template <class P, class G>
+std::size_t static_footprint(const G& cg, bool lend) {
+  return sizeof(P) + exact_grid_bytes(cg) * (lend ? 4U : 1U);
+}
+
 // The presets, and exact-fit planner capacities for them.
 constexpr mpso::Params kTuned = mpso::tuned_preset();
 constexpr mpso::Params kPaper = mpso::paper_preset();
@@ -351,11 +366,7 @@ MpsoTrace run_mpso(const World& w, const G& cg, const std::string& name, const m
                    std::uint32_t seed, int repeats, const Refs& refs, int edge, bool traced) {
   using P = mpso::Planner<G, NP, NW>;
   static P planner;  // static storage: the planner is large for the stack on small targets, as on the host
-  // The guide routes need the scratch (three bit planes of the grid's size); only lent when the preset uses it.
-  const mpso::Cell e = cg.extent();
-  const bool lend = params.guide_after != 0U &&
-                    static_cast<double>(e.x) * static_cast<double>(e.y) * static_cast<double>(e.z) <= g_guide_max_cells;
-  typename P::Scratch* scratch = lend ? &guide_scratch<G>() : nullptr;
+  typename P::Scratch* scratch = lends_scratch(cg, params) ? &guide_scratch<G>() : nullptr;
   std::vector<double> times, cpus;
   mpso::Status st = mpso::Status::kNotStarted;
   for (int k = 0; k < repeats; ++k) {
@@ -384,7 +395,7 @@ MpsoTrace run_mpso(const World& w, const G& cg, const std::string& name, const m
   r.evals = pr.evaluations;
   r.time_ms = median(times);
   r.cpu_ms = median(cpus);
-  r.mem_bytes = sizeof(P) + exact_grid_bytes(cg) * (scratch != nullptr ? 4U : 1U);  // grid (+ 3 scratch planes)
+  r.mem_bytes = static_footprint<P>(cg, scratch != nullptr);
   r.mem_kind = "static";
   r.iterations = pr.iteration;
   r.stop = stop_name(pr.stop_reason);
@@ -499,11 +510,11 @@ void run_world(const World& w, const mb::BitGrid& bg, const G& cg, const Config&
     measure("astar", [&] { (void)mb::astar(bg, w.start, w.goal); }, 0);
     measure("thetastar", [&] { (void)mb::theta_star(bg, w.start, w.goal); }, 0);
     using PT = mpso::Planner<G, kTuned.particles, kTuned.waypoints>;
-    const bool lend = static_cast<double>(exact_grid_bytes(cg)) * 8.0 <= g_guide_max_cells;
+    const bool lend = lends_scratch(cg, kTuned);
     measure("mpso-tuned", [&] {
       static PT p;
       (void)p.plan(cg, w.start, w.goal, kTuned, seed, lend ? &guide_scratch<G>() : nullptr);
-    }, sizeof(PT) + exact_grid_bytes(cg) * (lend ? 4U : 1U));
+    }, static_footprint<PT>(cg, lend));
 #if MPSO_BENCH_HAVE_OMPL
     if (cfg.ompl)
       for (const mb::OmplPlanner p : mb::kOmplPlanners)
