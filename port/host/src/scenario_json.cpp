@@ -64,10 +64,13 @@ std::string read_cell(const json& v, const std::string& path, const int extent[3
   return {};
 }
 
+// A key as JSON text: control characters escaped, so a message stays one line.
+std::string quoted(const std::string& key) { return json(key).dump(-1, ' ', false, json::error_handler_t::replace); }
+
 std::string check_keys(const json& obj, const std::string& path, const std::set<std::string>& allowed,
                        const std::set<std::string>& required) {
   for (auto it = obj.begin(); it != obj.end(); ++it) {
-    if (allowed.count(it.key()) == 0U) return where(path) + ": unknown key \"" + it.key() + "\"";
+    if (allowed.count(it.key()) == 0U) return where(path) + ": unknown key " + quoted(it.key());
   }
   for (const std::string& k : required) {
     if (!obj.contains(k)) return where(path) + ": missing key \"" + k + "\"";
@@ -107,7 +110,7 @@ struct DuplicateKeyCheck {
       case json::parse_event_t::key:
         if (!open.empty() && parsed.is_string() && !open.back().insert(parsed.get<std::string>()).second &&
             error.empty()) {
-          error = "duplicate key \"" + parsed.get<std::string>() + "\"";
+          error = "duplicate key " + quoted(parsed.get<std::string>());
         }
         break;
       default: break;
