@@ -10,11 +10,27 @@ using Small = mpso::OccupancyGrid<7, 5, 3>;
 
 static Grid25 g_grid;  // large objects live in static storage, as on a target
 
-TEST_CASE("grid storage is one bit per cell") {
+TEST_CASE("grid storage is one bit per cell, rows padded to 32-bit words") {
   CHECK(Grid25::kCellCount == 15625U);
-  CHECK(Grid25::kByteCount == 1954U);
-  CHECK(sizeof(Grid25) == 1954U + sizeof(mpso::Cell) + 2U);  // bits, extent, padding
-  CHECK(Small::kByteCount == 14U);
+  CHECK(Grid25::kByteCount == 2500U);  // 25 x 25 rows of one word
+  CHECK(sizeof(Grid25) == 2500U + sizeof(mpso::Cell));  // bits, extent
+  CHECK(Small::kByteCount == 60U);
+  CHECK(mpso::OccupancyGrid<64, 2, 1>::kByteCount == 16U);  // two words a row, no padding
+  CHECK(mpso::OccupancyGrid<65, 1, 1>::kByteCount == 12U);
+}
+
+TEST_CASE("bit plane: cell (x, y, z) is bit x % 32 of word x / 32 of its row") {
+  static mpso::OccupancyGrid<70, 3, 2> g;
+  using Plane = mpso::OccupancyGrid<70, 3, 2>::Plane;
+  CHECK(Plane::kWordsPerRow == 3);
+  g.set(33, 2, 1);
+  CHECK(g.plane().word(Plane::row_word(2, 1) + 1U) == (1U << 1U));
+  CHECK(Plane::bit_index(33, 2, 1) == (Plane::row_word(2, 1) + 1U) * 32U + 1U);
+  CHECK(Plane::row_mask(0, 70) == 0xFFFFFFFFU);
+  CHECK(Plane::row_mask(2, 70) == 0x3FU);
+  CHECK(Plane::row_mask(3, 70) == 0U);
+  g.set(33, 2, 1, false);
+  CHECK(g.occupied_count() == 0U);
 }
 
 TEST_CASE("a default grid is all zero bytes, so static grids go to .bss, not .data") {

@@ -1,8 +1,8 @@
-// A guide route for the swarm when it cannot find a collision-free path by
-// itself (walls with small windows, dense cities): a breadth-first wave from
-// the goal over free cells, kept in 2 bits per cell (distance mod 3, Lee's
-// trick, so the route can be traced back without storing distances), then
-// traced from the start and pulled straight by line-of-sight checks.
+// A guide route for the swarm (walls with small windows, dense cities): a
+// breadth-first wave from the goal over free cells, kept in 2 bits per cell
+// (distance mod 3 + 1, Lee's trick, so the route can be traced back without
+// stored distances), then traced from the start and pulled straight by
+// line-of-sight checks.
 //
 // Two kinds of wave: face moves only (6 neighbours, city-block distance) or
 // every move of the 3x3x3 neighbourhood whose bounding box is free (26
@@ -11,63 +11,50 @@
 // second underrates it, so around a building they often pick different
 // sides; the planner traces both and lets the swarm keep the shorter.
 //
-// Memory: the caller's GuideScratch, three bit planes of the grid's capacity.
-// Work: each reached cell is expanded once (6 or 26 neighbour tests on the
-// raw bits), plus one byte-wise scan per wave layer of the z-slab the wave
-// covers; one layer per call so a planner can spread it over ticks.
+// Bit-parallel: a layer is computed a row word at a time (32 cells along x)
+// from the label and occupancy words of the 3x3 neighbouring rows, with
+// shifts for the x moves; see grow(). The labels also mark "reached", and the
+// cells carrying the current layer's label are the only ones that can reach
+// an unlabelled cell (older cells with the same label, three layers back,
+// have no unlabelled neighbours left), so no frontier plane is needed.
+//
+// Memory: the caller's GuideScratch, two bit planes of the grid's capacity.
+// Work: begin() clears both planes; each grow() (one layer, one unit of
+// work) visits every row word of the labelled cells' bounding box grown by
+// one cell: about 30 word operations per row word for a face wave, 120 for a
+// 26-move wave. A wave needs as many layers as the start's distance.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 
+#include "mpso/bit_plane.hpp"
 #include "mpso/cell.hpp"
 #include "mpso/lattice.hpp"
+#include "mpso/neighbours.hpp"
 #include "mpso/segment.hpp"
 #include "mpso/status.hpp"
 #include "mpso/vec3.hpp"
 
 namespace mpso {
 
-// Bit planes in the grid's linear cell order (Grid::linear_index).
+// Label bit planes in the grid's layout: label = low + 2 high; 0 = not
+// reached, 1..3 = (distance mod 3) + 1.
 template <class Grid>
 struct GuideScratch {
-  std::uint8_t low[Grid::kByteCount]{};       // label bit 0
-  std::uint8_t high[Grid::kByteCount]{};      // label bit 1; label 0 = not reached, 1..3 = (distance mod 3) + 1
-  std::uint8_t frontier[Grid::kByteCount]{};  // cells labelled by the last layer: only they can grow the wave
+  typename Grid::Plane low{};
+  typename Grid::Plane high{};
 };
 
 enum class GuideMoves : std::uint8_t { kFaces, kAll };
 
-namespace detail {
-
-// The cells a move to neighbour d touches: its bounding box without the
-// cell it leaves (one cell for a face move, three for an edge, seven for a
-// corner), as bits of free_around().
-struct MoveBoxes {
-  std::uint32_t bits[27];
-};
-constexpr MoveBoxes move_boxes() {
-  MoveBoxes t{};
-  for (int d = 0; d < 27; ++d) {
-    const int s[3] = {d % 3 - 1, (d / 3) % 3 - 1, d / 9 - 1};
-    for (int m = 1; m < 8; ++m) {
-      int o[3] = {0, 0, 0};
-      bool in_box = true;
-      for (int a = 0; a < 3; ++a) {
-        if ((m & (1 << a)) == 0) continue;
-        in_box = in_box && s[a] != 0;
-        o[a] = s[a];
-      }
-      if (in_box) t.bits[d] |= 1U << (9 * (o[2] + 1) + 3 * (o[1] + 1) + o[0] + 1);
-    }
-  }
-  return t;
-}
-
-}  // namespace detail
-
 template <class Grid>
 class GuideWave {
+  using Plane = typename Grid::Plane;
+  using Word = typename Plane::Word;
+  static constexpr int kWords = Plane::kWordsPerRow;
+  static constexpr int kTop = Plane::kWordBits - 1;
+
  public:
   // Starts the wave at `goal`. The scratch is cleared.
   void begin(const Grid& grid, const Cell& goal, GuideScratch<Grid>& scratch, GuideMoves moves = GuideMoves::kFaces) {
@@ -75,16 +62,11 @@ class GuideWave {
     s_ = &scratch;
     moves_ = moves;
     extent_ = grid.extent();
-    for (std::size_t b = 0; b < Grid::kByteCount; ++b) {
-      s_->low[b] = 0U;
-      s_->high[b] = 0U;
-      s_->frontier[b] = 0U;
-    }
-    const std::size_t g = index(goal);
-    set_label(g, 1);
-    set_bit(s_->frontier, g);
-    lo_z_ = goal.z;
-    hi_z_ = goal.z;
+    s_->low.clear();
+    s_->high.clear();
+    set_label(Plane::bit_index(goal.x, goal.y, goal.z), 1);
+    lo_ = Cell{goal.x / Plane::kWordBits, goal.y, goal.z};  // x as a word index
+    hi_ = lo_;
     layer_ = 0;
     done_ = false;
     reached_start_ = false;
@@ -94,30 +76,31 @@ class GuideWave {
   // false once `start` is reached or the wave stopped growing (unreachable).
   bool grow(const Cell& start) {
     if (done_) return false;
-    const int from = static_cast<int>(layer_ % 3U) + 1;
-    const int to = static_cast<int>((layer_ + 1U) % 3U) + 1;
-    // Each cell of the last layer labels its free, unlabelled neighbours.
-    // Cells labelled now carry `to`, never `from`, so they do not spread twice.
-    // The last layer (label `from` and still on the frontier) is found eight
-    // cells at a time from the bits, within the z-slab it occupies.
-    const std::size_t first = Grid::linear_index(0, 0, lo_z_) / 8U;
-    const std::size_t last = Grid::linear_index(Grid::kCapacityX - 1, Grid::kCapacityY - 1, hi_z_) / 8U;
+    const unsigned from = layer_ % 3U + 1U;
+    const unsigned to = (layer_ + 1U) % 3U + 1U;
+    const int last_word = (extent_.x - 1) / Plane::kWordBits;
+    const Cell lo{lo_.x > 0 ? lo_.x - 1 : 0, lo_.y > 0 ? lo_.y - 1 : 0, lo_.z > 0 ? lo_.z - 1 : 0};
+    const Cell hi{hi_.x < last_word ? hi_.x + 1 : last_word, hi_.y + 1 < extent_.y ? hi_.y + 1 : hi_.y,
+                  hi_.z + 1 < extent_.z ? hi_.z + 1 : hi_.z};
     bool grew = false;
-    for (std::size_t byte = first; byte <= last; ++byte) {
-      const auto l = static_cast<unsigned>((from & 1) != 0 ? s_->low[byte] : static_cast<std::uint8_t>(~s_->low[byte]));
-      const auto h = static_cast<unsigned>((from & 2) != 0 ? s_->high[byte] : static_cast<std::uint8_t>(~s_->high[byte]));
-      const unsigned match = l & h & static_cast<unsigned>(s_->frontier[byte]);
-      if (match == 0U) continue;
-      s_->frontier[byte] = static_cast<std::uint8_t>(s_->frontier[byte] & ~match);
-      for (unsigned bit = 0; bit < 8U; ++bit) {
-        if ((match & (1U << bit)) == 0U) continue;
-        const std::size_t i = byte * 8U + bit;
-        const Cell c = cell_of(i);
-        grew = (moves_ == GuideMoves::kFaces ? spread_faces(c, i, to) : spread_all(c, i, to)) || grew;
+    // Labels written in this pass carry `to`, never `from`, so a row updated
+    // before its neighbours does not change what they read as the last layer.
+    for (int z = lo.z; z <= hi.z; ++z) {
+      for (int y = lo.y; y <= hi.y; ++y) {
+        for (int w = lo.x; w <= hi.x; ++w) {
+          const Word fresh = (moves_ == GuideMoves::kFaces ? face_layer(w, y, z, from) : box_layer(w, y, z, from)) &
+                             ~reached(w, y, z);
+          if (fresh == 0U) continue;
+          const std::size_t i = Plane::row_word(y, z) + static_cast<std::size_t>(w);
+          if ((to & 1U) != 0U) s_->low.word(i) |= fresh;
+          if ((to & 2U) != 0U) s_->high.word(i) |= fresh;
+          note(Cell{w, y, z});
+          grew = true;
+        }
       }
     }
     ++layer_;
-    reached_start_ = label(index(start)) != 0;
+    reached_start_ = label(Plane::bit_index(start.x, start.y, start.z)) != 0;
     done_ = reached_start_ || !grew;
     return !done_;
   }
@@ -127,123 +110,103 @@ class GuideWave {
   // goal in moves of the wave's kind.
   std::uint32_t layers() const { return layer_; }
 
+  // Number of turning points of the traced route (start and goal excluded),
+  // or -1 when the wave did not reach the start.
+  int turn_count(const Cell& start, const Cell& goal) const {
+    return reached_start_ ? trace(start, goal, nullptr, 0, 0) : -1;
+  }
+
   // Traces the route from start to goal and keeps only its turning points:
   // from each anchor, the farthest route cell still in line of sight.
   // Writes at most `capacity` interior points (start and goal excluded) and
-  // returns their count, or -1 when the wave did not reach the start. A route
-  // with more turns than `capacity` keeps `capacity` of them, evenly spread:
-  // no longer collision-free where a turn was dropped, but in the right
-  // corridor for the swarm.
-  int turning_points(const Cell& start, const Cell& goal, Vec3* out, int capacity) const {
+  // returns their count, or -1 when the wave did not reach the start. All of
+  // them (turn_count()) give a collision-free path. A route with more turns
+  // than `capacity` keeps `capacity` of them, evenly spread: no longer
+  // collision-free where a turn was dropped, but in the right corridor.
+  // `total`, when given, receives turn_count().
+  int turning_points(const Cell& start, const Cell& goal, Vec3* out, int capacity, int* total = nullptr) const {
     if (!reached_start_ || capacity < 1) return -1;
     const int turns = trace(start, goal, nullptr, 0, 0);
+    if (total != nullptr) *total = turns;
     if (turns < 0) return -1;
     return trace(start, goal, out, turns, capacity);
   }
 
  private:
-  // Neighbour d = 9 (dz + 1) + 3 (dy + 1) + (dx + 1); 13 is the cell itself.
-  // Face moves come first, in the order -x +x -y +y -z +z, so that ties in
-  // downhill() go the same way for both kinds of wave.
-  static constexpr int kOffsets[26] = {12, 14, 10, 16, 4, 22, 0, 1, 2, 3, 5, 6, 7, 8, 9,
-                                       11, 15, 17, 18, 19, 20, 21, 23, 24, 25, 26};
-  static constexpr std::uint32_t kFaceBits = (1U << 4) | (1U << 10) | (1U << 12) | (1U << 14) | (1U << 16) | (1U << 22);
+  // --- one row word of a layer ---------------------------------------------
 
-  static constexpr detail::MoveBoxes kBoxes = detail::move_boxes();
+  // Word w of row (y, z) of the cells labelled `l`; 0 outside the extent.
+  Word labelled(int w, int y, int z, unsigned l) const {
+    if (!in_rows(w, y, z)) return 0U;
+    const std::size_t i = Plane::row_word(y, z) + static_cast<std::size_t>(w);
+    const Word lo = s_->low.word(i), hi = s_->high.word(i);
+    return ((l & 1U) != 0U ? lo : ~lo) & ((l & 2U) != 0U ? hi : ~hi) & Plane::row_mask(w, extent_.x);
+  }
+  Word reached(int w, int y, int z) const {
+    const std::size_t i = Plane::row_word(y, z) + static_cast<std::size_t>(w);
+    return s_->low.word(i) | s_->high.word(i);
+  }
+  // Free cells of the extent; 0 outside it.
+  Word free_word(int w, int y, int z) const {
+    if (!in_rows(w, y, z)) return 0U;
+    return ~grid_->plane().word(Plane::row_word(y, z) + static_cast<std::size_t>(w)) & Plane::row_mask(w, extent_.x);
+  }
+  bool in_rows(int w, int y, int z) const {
+    return w >= 0 && w < kWords && y >= 0 && y < extent_.y && z >= 0 && z < extent_.z;
+  }
+  // Bit x of the result is bit x - 1 (up) or x + 1 (down) of the row whose
+  // words w - 1, w, w + 1 are v[0], v[1], v[2]: a move of +1 or -1 along x.
+  static Word up(const Word v[3]) { return (v[1] << 1U) | (v[0] >> kTop); }
+  static Word down(const Word v[3]) { return (v[1] >> 1U) | (v[2] << kTop); }
 
-  // Labels the free, unlabelled face neighbours of cell c (linear index i);
-  // true when there was one.
-  bool spread_faces(const Cell& c, std::size_t i, int to) {
-    constexpr auto kRow = static_cast<std::size_t>(Grid::kCapacityX);
-    constexpr auto kPlane = kRow * static_cast<std::size_t>(Grid::kCapacityY);
-    // -x +x -y +y -z +z; "- n" as unsigned wrap-around, which adds correctly.
-    const std::size_t step[6] = {~std::size_t{0}, 1U, ~kRow + 1U, kRow, ~kPlane + 1U, kPlane};
-    const bool inside[6] = {c.x > 0, c.x + 1 < extent_.x, c.y > 0, c.y + 1 < extent_.y, c.z > 0, c.z + 1 < extent_.z};
-    const std::uint8_t* occupied = grid_->raw_bits();
-    bool grew = false;
-    for (int f = 0; f < 6; ++f) {
-      if (!inside[f]) continue;
-      const std::size_t q = i + step[f];
-      if (bit_of(occupied, q) || bit_of(s_->low, q) || bit_of(s_->high, q)) continue;
-      set_label(q, to);
-      set_bit(s_->frontier, q);
-      note_z(c.z + (f == 4 ? -1 : f == 5 ? 1 : 0));
-      grew = true;
+  // Face moves: free cells next to a labelled cell along x, y or z.
+  Word face_layer(int w, int y, int z, unsigned from) const {
+    const Word f[3] = {labelled(w - 1, y, z, from), labelled(w, y, z, from), labelled(w + 1, y, z, from)};
+    const Word near = up(f) | down(f) | labelled(w, y - 1, z, from) | labelled(w, y + 1, z, from) |
+                      labelled(w, y, z - 1, from) | labelled(w, y, z + 1, from);
+    return near & free_word(w, y, z);
+  }
+
+  // All 26 moves with a free bounding box. For a move (dx, dy, dz) into row
+  // t = (y, z) from row s = (y - dy, z - dz), the box's rows are R = {t,
+  // (y - dy, z), (y, z - dz), s}; with A = the cells free in every row of R,
+  // the move lands on bit x exactly when A holds x and x - dx and s is
+  // labelled at x - dx. Over the three dx at once: A & spread_x(F_s & A).
+  Word box_layer(int w, int y, int z, unsigned from) const {
+    Word fr[3][3][3];  // [dz + 1][dy + 1][w offset + 1] for row (y + dy, z + dz)
+    Word lab[3][3][3];
+    for (int dz = 0; dz < 3; ++dz)
+      for (int dy = 0; dy < 3; ++dy)
+        for (int k = 0; k < 3; ++k) {
+          fr[dz][dy][k] = free_word(w + k - 1, y + dy - 1, z + dz - 1);
+          lab[dz][dy][k] = labelled(w + k - 1, y + dy - 1, z + dz - 1, from);
+        }
+    Word out = 0U;
+    for (int sz = 0; sz < 3; ++sz) {    // source row offset -dz + 1
+      for (int sy = 0; sy < 3; ++sy) {  // source row offset -dy + 1
+        Word g[3];
+        Word a_here = 0U;
+        for (int k = 0; k < 3; ++k) {
+          const Word a = fr[1][1][k] & fr[1][sy][k] & fr[sz][1][k] & fr[sz][sy][k];
+          g[k] = lab[sz][sy][k] & a;
+          if (k == 1) a_here = a;
+        }
+        out |= a_here & (g[1] | up(g) | down(g));
+      }
     }
-    return grew;
+    return out;
   }
 
-  // The same for every neighbour whose move has a free bounding box.
-  bool spread_all(const Cell& c, std::size_t i, int to) {
-    const std::uint32_t free = free_around(c);
-    const std::uint32_t candidates = free & ~labelled_around(c, i);
-    bool grew = false;
-    for (const int d : kOffsets) {
-      if ((candidates & (1U << d)) == 0U || !allowed(d, free)) continue;
-      const std::size_t q = i + offset(d);  // in the extent: free_around() saw it free
-      set_label(q, to);
-      set_bit(s_->frontier, q);
-      note_z(c.z + d / 9 - 1);
-      grew = true;
-    }
-    return grew;
+  void note(const Cell& c) {  // c.x is a word index
+    if (c.x < lo_.x) lo_.x = c.x;
+    if (c.x > hi_.x) hi_.x = c.x;
+    if (c.y < lo_.y) lo_.y = c.y;
+    if (c.y > hi_.y) hi_.y = c.y;
+    if (c.z < lo_.z) lo_.z = c.z;
+    if (c.z > hi_.z) hi_.z = c.z;
   }
 
-  void note_z(int z) {
-    if (z < lo_z_) lo_z_ = z;
-    if (z > hi_z_) hi_z_ = z;
-  }
-
-  bool allowed(int d, std::uint32_t free) const {
-    const std::uint32_t box = kBoxes.bits[d];
-    return (moves_ == GuideMoves::kAll || (kFaceBits & (1U << d)) != 0U) && (free & box) == box;
-  }
-
-  // Bit d set when neighbour d is inside the extent and free (face
-  // neighbours only for a face wave: the others are never asked for).
-  std::uint32_t free_around(const Cell& c) const {
-    const std::uint8_t* occupied = grid_->raw_bits();
-    const std::size_t i = index(c);
-    if (all_inside(c)) return ~block_around(occupied, i) & ((1U << 27) - 1U) & ~(1U << 13);
-    std::uint32_t free = 0;
-    for (const int d : kOffsets) {
-      if (moves_ == GuideMoves::kFaces && (kFaceBits & (1U << d)) == 0U) break;  // faces come first
-      const int x = c.x + d % 3 - 1, y = c.y + (d / 3) % 3 - 1, z = c.z + d / 9 - 1;
-      if (x < 0 || y < 0 || z < 0 || x >= extent_.x || y >= extent_.y || z >= extent_.z) continue;
-      if (!bit_of(occupied, i + offset(d))) free |= 1U << d;
-    }
-    return free;
-  }
-
-  // Bit d set when neighbour d carries a label (26-move wave only; a face
-  // wave reads its six neighbours in spread_faces()).
-  std::uint32_t labelled_around(const Cell& c, std::size_t i) const {
-    if (all_inside(c)) return block_around(s_->low, i) | block_around(s_->high, i);
-    std::uint32_t labelled = 0;
-    for (const int d : kOffsets) {
-      const int x = c.x + d % 3 - 1, y = c.y + (d / 3) % 3 - 1, z = c.z + d / 9 - 1;
-      if (x < 0 || y < 0 || z < 0 || x >= extent_.x || y >= extent_.y || z >= extent_.z) continue;
-      if (label(i + offset(d)) != 0) labelled |= 1U << d;
-    }
-    return labelled;
-  }
-  // A 26-move wave cell whose whole 3x3x3 neighbourhood lies in the extent.
-  bool all_inside(const Cell& c) const {
-    return moves_ == GuideMoves::kAll && c.x > 0 && c.y > 0 && c.z > 0 && c.x + 1 < extent_.x &&
-           c.y + 1 < extent_.y && c.z + 1 < extent_.z;
-  }
-  // The 27 bits of a plane around cell i, read as nine rows of three.
-  static std::uint32_t block_around(const std::uint8_t* plane, std::size_t i) {
-    std::uint32_t bits27 = 0;
-    for (int row = 0; row < 9; ++row) {
-      const std::size_t j = i + offset(3 * row);  // the row's x - 1 cell
-      const std::size_t b = j >> 3U;
-      auto bits = static_cast<unsigned>(plane[b]);
-      if ((j & 7U) > 5U) bits |= static_cast<unsigned>(plane[b + 1U]) << 8U;  // inside: b + 1 exists
-      bits27 |= ((bits >> (j & 7U)) & 7U) << (3 * row);
-    }
-    return bits27;
-  }
+  // --- the route ----------------------------------------------------------
 
   // One walk down the wave. With `out`, of the route's `turns` turns the k-th
   // (from 1) is stored when k * capacity / turns steps up: all of them when
@@ -271,63 +234,58 @@ class GuideWave {
     return out != nullptr ? stored : seen;
   }
 
+  // Bit d set when neighbour d is inside the extent and free.
+  std::uint32_t free_around(const Cell& c) const {
+    std::uint32_t free = 0;
+    for (int d = 0; d < kNeighbourCount; ++d) {
+      const Offset o = neighbour_offset(d);
+      if (d != kSelf && !grid_->blocked(c.x + o.dx, c.y + o.dy, c.z + o.dz)) free |= 1U << d;
+    }
+    return free;
+  }
+
+  bool allowed(int d, std::uint32_t free) const {
+    const std::uint32_t box = kMoveBoxes.bits[d];
+    return (moves_ == GuideMoves::kAll || neighbour_offset(d).axes == 1) && (free & box) == box;
+  }
+
   // A neighbour one layer closer to the goal (labels differ by one mod 3).
   // Of the many shortest routes, prefer the step that points most nearly at
   // the goal, so the route stays near the straight line to it, as the
   // Euclidean shortest path tends to.
   Cell downhill(const Cell& c, const Cell& goal) const {
-    const int l = label(index(c));
+    const int l = label(Plane::bit_index(c.x, c.y, c.z));
     const int want = l == 1 ? 3 : l - 1;
     const float r[3] = {static_cast<float>(goal.x - c.x), static_cast<float>(goal.y - c.y),
                         static_cast<float>(goal.z - c.z)};
     const std::uint32_t free = free_around(c);
-    const std::size_t i = index(c);
     Cell best = c;
     float best_score = 0.0F;
     bool found = false;
-    for (const int d : kOffsets) {
-      if (!allowed(d, free) || label(i + offset(d)) != want) continue;
-      const int s[3] = {d % 3 - 1, (d / 3) % 3 - 1, d / 9 - 1};
-      const int axes = (s[0] != 0 ? 1 : 0) + (s[1] != 0 ? 1 : 0) + (s[2] != 0 ? 1 : 0);
+    for (const int d : kMoveOrder) {
+      if (!allowed(d, free)) continue;
+      const Offset o = neighbour_offset(d);
+      const Cell n{c.x + o.dx, c.y + o.dy, c.z + o.dz};
+      if (label(Plane::bit_index(n.x, n.y, n.z)) != want) continue;
       // Exact float constants: the score, and so the route, has the same bits on every target.
-      const float inv_norm = axes == 1 ? 1.0F : axes == 2 ? 0.70710678F : 0.57735027F;
-      float dot = static_cast<float>(s[0]) * r[0];
-      dot = dot + static_cast<float>(s[1]) * r[1];
-      dot = dot + static_cast<float>(s[2]) * r[2];
+      const float inv_norm = o.axes == 1 ? 1.0F : o.axes == 2 ? 0.70710678F : 0.57735027F;
+      float dot = static_cast<float>(o.dx) * r[0];
+      dot = dot + static_cast<float>(o.dy) * r[1];
+      dot = dot + static_cast<float>(o.dz) * r[2];
       const float score = dot * inv_norm;
       if (!found || score > best_score) {
         found = true;
         best_score = score;
-        best = Cell{c.x + s[0], c.y + s[1], c.z + s[2]};
+        best = n;
       }
     }
     return best;  // c itself only off the wave; the caller's step bound ends the loop
   }
 
-  static std::size_t index(const Cell& c) { return Grid::linear_index(c.x, c.y, c.z); }
-  static Cell cell_of(std::size_t i) {
-    constexpr auto kRow = static_cast<std::size_t>(Grid::kCapacityX);
-    constexpr auto kPlane = kRow * static_cast<std::size_t>(Grid::kCapacityY);
-    return Cell{static_cast<int>(i % kRow), static_cast<int>((i / kRow) % static_cast<std::size_t>(Grid::kCapacityY)),
-                static_cast<int>(i / kPlane)};
-  }
-  // Linear offset of neighbour d; unsigned wrap-around adds it correctly.
-  static std::size_t offset(int d) {
-    constexpr auto kRow = static_cast<std::ptrdiff_t>(Grid::kCapacityX);
-    constexpr auto kPlane = kRow * static_cast<std::ptrdiff_t>(Grid::kCapacityY);
-    const std::ptrdiff_t o = (d % 3 - 1) + ((d / 3) % 3 - 1) * kRow + (d / 9 - 1) * kPlane;
-    return static_cast<std::size_t>(o);
-  }
-  static bool bit_of(const std::uint8_t* plane, std::size_t i) {
-    return ((static_cast<unsigned>(plane[i >> 3U]) >> (i & 7U)) & 1U) != 0U;
-  }
-  static void set_bit(std::uint8_t* plane, std::size_t i) {
-    plane[i >> 3U] = static_cast<std::uint8_t>(static_cast<unsigned>(plane[i >> 3U]) | (1U << (i & 7U)));
-  }
-  int label(std::size_t i) const { return (bit_of(s_->low, i) ? 1 : 0) | (bit_of(s_->high, i) ? 2 : 0); }
+  int label(std::size_t i) const { return (s_->low.get(i) ? 1 : 0) | (s_->high.get(i) ? 2 : 0); }
   void set_label(std::size_t i, int v) {
-    if ((v & 1) != 0) set_bit(s_->low, i);
-    if ((v & 2) != 0) set_bit(s_->high, i);
+    if ((v & 1) != 0) s_->low.set(i);
+    if ((v & 2) != 0) s_->high.set(i);
   }
   static LatticePoint centre(const Cell& c) {
     return LatticePoint{c.x * kLatticeScale, c.y * kLatticeScale, c.z * kLatticeScale};
@@ -336,8 +294,8 @@ class GuideWave {
   const Grid* grid_ = nullptr;
   GuideScratch<Grid>* s_ = nullptr;
   Cell extent_{0, 0, 0};
-  int lo_z_ = 0;  // z-slab of the labelled cells
-  int hi_z_ = 0;
+  Cell lo_{0, 0, 0};  // bounding box of the labelled cells, x in row words
+  Cell hi_{0, 0, 0};
   std::uint32_t layer_ = 0;
   GuideMoves moves_ = GuideMoves::kFaces;
   bool done_ = true;

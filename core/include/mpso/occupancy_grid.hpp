@@ -1,7 +1,7 @@
 // Bit-packed occupancy grid with a compile-time capacity and a run-time extent.
 //
-// The capacity (NX, NY, NZ) fixes the storage: one bit per cell, so 25x25x25
-// takes 1,954 bytes. The extent (at most the capacity) is the world actually in
+// The capacity (NX, NY, NZ) fixes the storage: one bit per cell in rows of
+// 32-bit words (bit_plane.hpp), so 25x25x25 takes 625 words, 2,500 bytes. The extent (at most the capacity) is the world actually in
 // use; every cell outside it reads as occupied, which makes "leaves the grid"
 // and "hits an obstacle" the same test for the planner.
 #pragma once
@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "mpso/bit_plane.hpp"
 #include "mpso/cell.hpp"
 #include "mpso/status.hpp"
 
@@ -26,7 +27,8 @@ class OccupancyGrid {
   static constexpr int kCapacityY = NY;
   static constexpr int kCapacityZ = NZ;
   static constexpr std::size_t kCellCount = static_cast<std::size_t>(NX) * NY * NZ;
-  static constexpr std::size_t kByteCount = (kCellCount + 7U) / 8U;
+  using Plane = BitPlane<NX, NY, NZ>;
+  static constexpr std::size_t kByteCount = Plane::kByteCount;
 
   // Starts empty with the full capacity as its extent.
   constexpr OccupancyGrid() = default;
@@ -40,9 +42,7 @@ class OccupancyGrid {
     return Status::kOk;
   }
 
-  void clear() {
-    for (std::size_t i = 0; i < kByteCount; ++i) bits_[i] = 0U;
-  }
+  void clear() { bits_.clear(); }
 
   constexpr Cell extent() const { return Cell{NX - unused_.x, NY - unused_.y, NZ - unused_.z}; }
 
@@ -53,22 +53,16 @@ class OccupancyGrid {
 
   // True for occupied cells and for every cell outside the extent.
   constexpr bool blocked(int x, int y, int z) const {
-    if (!contains(x, y, z)) return true;
-    const std::size_t i = index(x, y, z);
-    return ((bits_[i >> 3U] >> (i & 7U)) & 1U) != 0U;
+    return !contains(x, y, z) || bits_.get(x, y, z);
   }
   constexpr bool blocked(const Cell& c) const { return blocked(c.x, c.y, c.z); }
 
   // Marks one cell; cells outside the extent are ignored (they are blocked anyway).
   void set(int x, int y, int z, bool occupied = true) {
     if (!contains(x, y, z)) return;
-    const std::size_t i = index(x, y, z);
-    const auto mask = static_cast<std::uint8_t>(1U << (i & 7U));
-    if (occupied) {
-      bits_[i >> 3U] = static_cast<std::uint8_t>(bits_[i >> 3U] | mask);
-    } else {
-      bits_[i >> 3U] = static_cast<std::uint8_t>(bits_[i >> 3U] & static_cast<std::uint8_t>(~mask));
-    }
+    const std::size_t i = Plane::bit_index(x, y, z);
+    if (occupied) bits_.set(i);
+    else bits_.reset(i);
   }
   void set(const Cell& c, bool occupied = true) { set(c.x, c.y, c.z, occupied); }
 
@@ -115,12 +109,10 @@ class OccupancyGrid {
     return Status::kOk;
   }
 
-  // Raw storage for word-at-a-time scans: bit (i % 8) of byte i / 8 is the
-  // cell with linear index i = linear_index(x, y, z). Cells of the capacity
-  // outside the extent have their bits clear unless set() was called before a
-  // smaller reset() (reset clears everything).
-  constexpr const std::uint8_t* raw_bits() const { return bits_; }
-  static constexpr std::size_t linear_index(int x, int y, int z) { return index(x, y, z); }
+  // The occupancy bits, for row-at-a-time scans. Bits of cells outside the
+  // extent (and row padding) are clear: set() ignores them and reset() clears
+  // everything, so a scan masks rows with Plane::row_mask and stays in the extent.
+  constexpr const Plane& plane() const { return bits_; }
 
   // Number of occupied cells inside the extent.
   std::size_t occupied_count() const {
@@ -133,9 +125,6 @@ class OccupancyGrid {
   }
 
  private:
-  static constexpr std::size_t index(int x, int y, int z) {
-    return (static_cast<std::size_t>(z) * NY + static_cast<std::size_t>(y)) * NX + static_cast<std::size_t>(x);
-  }
   static constexpr int clamp_lo(int v) { return v < 0 ? 0 : v; }
   static constexpr int clamp_hi(int v, int extent) { return v >= extent ? extent - 1 : v; }
 
@@ -152,7 +141,7 @@ class OccupancyGrid {
   // Capacity minus extent, so that a default grid (full extent, all free) is
   // all zero bytes and a static grid lands in .bss, not in flash-backed .data.
   Cell unused_{0, 0, 0};
-  std::uint8_t bits_[kByteCount]{};
+  Plane bits_{};
 };
 
 }  // namespace mpso
