@@ -9,12 +9,14 @@
 
 namespace {
 
-using Grid = mpso::OccupancyGrid<MPSO_C_GRID, MPSO_C_GRID, MPSO_C_GRID>;
+using Grid = mpso::OccupancyGrid<MPSO_C_GRID_X, MPSO_C_GRID_Y, MPSO_C_GRID_Z>;
 using Planner = mpso::Planner<Grid, MPSO_C_MAX_PARTICLES, MPSO_C_MAX_WAYPOINTS>;
 
 static_assert(static_cast<int>(MPSO_STATUS_COUNT) == mpso::kStatusCount, "mpso_status out of step with mpso::Status");
 static_assert(static_cast<int>(MPSO_NO_PATH_FOUND) == static_cast<int>(mpso::Status::kNoPathFound), "status values");
 static_assert(static_cast<int>(MPSO_UNREACHABLE) == static_cast<int>(mpso::Status::kUnreachable), "status values");
+static_assert(static_cast<int>(MPSO_ROUTE_OVER_CAPACITY) == static_cast<int>(mpso::Status::kRouteOverCapacity),
+              "status values");
 static_assert(static_cast<int>(MPSO_STOP_PROVEN_UNREACHABLE) == static_cast<int>(mpso::StopReason::kProvenUnreachable),
               "stop reason values");
 
@@ -22,7 +24,8 @@ static_assert(static_cast<int>(MPSO_STOP_PROVEN_UNREACHABLE) == static_cast<int>
 
 struct mpso_instance {
   Grid grid;
-  Grid scratch;  // reachability proof
+  Grid scratch;                 // reachability proof
+  Planner::Scratch guide;       // guide routes, lent to every search
   Planner planner;
   bool started = false;  // a search over the current grid contents was started
 };
@@ -56,6 +59,8 @@ mpso::Params to_core(const mpso_params& p) {
   q.refine_gbest = p.refine_gbest != 0U;
   q.max_evaluations = p.max_evaluations;
   q.guide_after = p.guide_after;
+  q.guide_first = p.guide_first != 0U;
+  q.guide_diagonal = p.guide_diagonal != 0U;
   return q;
 }
 
@@ -77,6 +82,8 @@ void to_c(const mpso::Params& q, mpso_params* p) {
   p->refine_gbest = q.refine_gbest ? 1U : 0U;
   p->max_evaluations = q.max_evaluations;
   p->guide_after = q.guide_after;
+  p->guide_first = q.guide_first ? 1U : 0U;
+  p->guide_diagonal = q.guide_diagonal ? 1U : 0U;
 }
 
 void fill_progress(const mpso_instance& inst, mpso_progress* out) {
@@ -88,6 +95,14 @@ void fill_progress(const mpso_instance& inst, mpso_progress* out) {
   out->blocked_cells = p.best.blocked_cells;
   out->length = p.best.length;
   out->stop_reason = static_cast<mpso_stop_reason>(static_cast<int>(p.stop_reason));
+  out->waypoints = static_cast<uint16_t>(inst.planner.waypoints());
+  out->guide_turns = static_cast<uint16_t>(inst.planner.guide_turns());
+}
+
+// The best path may be read while the search runs and once it found a free path.
+bool path_readable(const mpso_instance& inst) {
+  const mpso::Status s = inst.planner.status();
+  return inst.started && (s == mpso::Status::kOk || s == mpso::Status::kRunning);
 }
 
 mpso_status grid_changed(mpso_instance* inst, mpso::Status s) {
@@ -160,7 +175,8 @@ mpso_status mpso_check_reachable(mpso_instance* inst, mpso_cell start, mpso_cell
 mpso_status mpso_start(mpso_instance* inst, mpso_cell start, mpso_cell goal, const mpso_params* params,
                        uint32_t seed) {
   if (inst == nullptr || params == nullptr) return MPSO_INVALID_PARAMETER;
-  const mpso::Status s = inst->planner.start(inst->grid, to_core(start), to_core(goal), to_core(*params), seed);
+  const mpso::Status s =
+      inst->planner.start(inst->grid, to_core(start), to_core(goal), to_core(*params), seed, &inst->guide);
   inst->started = s == mpso::Status::kOk;
   return to_c(s);
 }
@@ -193,13 +209,14 @@ mpso_status mpso_get_progress(const mpso_instance* inst, mpso_progress* progress
 }
 
 int mpso_best_point_count(const mpso_instance* inst) {
-  if (inst == nullptr || !inst->started) return 0;
+  if (inst == nullptr || !path_readable(*inst)) return 0;
   return inst->planner.best_point_count();
 }
 
 mpso_status mpso_best_point(const mpso_instance* inst, int index, mpso_point* out) {
   if (inst == nullptr || out == nullptr) return MPSO_INVALID_PARAMETER;
   if (!inst->started) return MPSO_NOT_STARTED;
+  if (!path_readable(*inst)) return to_c(inst->planner.status());
   if (index < 0 || index >= inst->planner.best_point_count()) return MPSO_INVALID_PARAMETER;
   const mpso::Vec3 p = inst->planner.best_point(index);
   out->x = p.x();

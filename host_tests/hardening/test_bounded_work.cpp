@@ -325,6 +325,17 @@ TEST_CASE("every status value has a message, a name, and a call that produces it
   Params few = small;
   few.max_iterations = 5;
   saw(pl.plan(g_odd, {0, 0, 0}, {6, 4, 2}, few, 1U));  // kNoPathFound (or kUnreachable, proven)
+  // A serpentine whose guide route turns more often than the 3 waypoints allow.
+  REQUIRE(g_odd.reset(7, 5, 1) == Status::kOk);
+  g_odd.fill_box(mpso::CellBox{{1, 0, 0}, {1, 3, 0}});
+  g_odd.fill_box(mpso::CellBox{{3, 1, 0}, {3, 4, 0}});
+  g_odd.fill_box(mpso::CellBox{{5, 0, 0}, {5, 3, 0}});
+  static OddPlanner::Scratch guide;
+  s = pl.plan(g_odd, {0, 0, 0}, {6, 0, 0}, few, 1U, &guide);
+  saw(s);
+  CHECK(s == Status::kRouteOverCapacity);
+  CHECK(pl.guide_turns() > OddPlanner::kMaxWaypoints);
+  CHECK(pl.waypoints() == OddPlanner::kMaxWaypoints);
   for (unsigned i = 0; i < mpso::kStatusCount; ++i) {
     CAPTURE(mpso::status_name(static_cast<Status>(i)));
     CHECK(produced[i]);

@@ -85,7 +85,7 @@ static void test_plan_and_step(void) {
   mpso_progress done;
   CHECK(mpso_plan(one, s, g, &params, 42, &done) == MPSO_OK);
   CHECK(done.status == MPSO_OK && done.blocked_cells == 0 && done.length > 0.0F);
-  CHECK(mpso_best_point_count(one) == params.waypoints + 2);
+  CHECK(mpso_best_point_count(one) == done.waypoints + 2 && done.waypoints >= params.waypoints);
 
   /* The same search in bounded slices: progress never exceeds the budget. */
   const uint32_t budget = 10;
@@ -142,7 +142,50 @@ static void test_unreachable(void) {
   const mpso_cell s = {2, 2, 2};
   const mpso_cell g = {21, 21, 21};
   CHECK(mpso_check_reachable(p, s, g) == MPSO_UNREACHABLE);
+  /* The guide wave proves it too, and an unreachable plan has no points. */
+  mpso_params params;
+  mpso_params_tuned(&params);
+  mpso_point pt;
+  CHECK(mpso_plan(p, s, g, &params, 1, NULL) == MPSO_UNREACHABLE);
+  CHECK(mpso_best_point_count(p) == 0);
+  CHECK(mpso_best_point(p, 0, &pt) == MPSO_UNREACHABLE);
   CHECK(mpso_grid_inflate(p, -1) == MPSO_INVALID_PARAMETER);
+}
+
+/* A 20 x 20 x 10 world with one wall across x = 10 and a 2 x 2 window at its
+ * far end: the swarm alone does not find the window, the guide always does.
+ * After NO_PATH the readers return no points (no path through the wall). */
+static void test_wall_with_window(void) {
+  mpso_instance* p = mpso_get_instance(0);
+  CHECK(mpso_grid_reset(p, 20, 20, 10) == MPSO_OK);
+  const mpso_box wall = {{10, 0, 0}, {10, 19, 9}};
+  const mpso_box window = {{10, 17, 4}, {10, 18, 5}};
+  CHECK(mpso_grid_fill_box(p, &wall, 1) == MPSO_OK);
+  CHECK(mpso_grid_fill_box(p, &window, 0) == MPSO_OK);
+  const mpso_cell s = {3, 2, 4};
+  const mpso_cell g = {16, 2, 5};
+  mpso_params guided, alone;
+  mpso_params_tuned(&guided);
+  mpso_params_tuned(&alone);
+  alone.guide_first = 0;
+  alone.guide_after = 0;
+  unsigned solved = 0, refused_points = 0, alone_failed = 0;
+  for (uint32_t seed = 1; seed <= 10; ++seed) {
+    mpso_progress pr;
+    if (mpso_plan(p, s, g, &guided, seed, &pr) == MPSO_OK && pr.blocked_cells == 0 &&
+        mpso_best_point_count(p) == pr.waypoints + 2)
+      ++solved;
+    mpso_point pt;
+    const mpso_status st = mpso_plan(p, s, g, &alone, seed, &pr);
+    if (st != MPSO_OK) {
+      ++alone_failed;
+      if (st == MPSO_NO_PATH_FOUND && mpso_best_point_count(p) == 0 && mpso_best_point(p, 0, &pt) == MPSO_NO_PATH_FOUND)
+        ++refused_points;
+    }
+  }
+  CHECK(solved == 10);
+  CHECK(alone_failed > 0);
+  CHECK(refused_points == alone_failed);
 }
 
 int main(void) {
@@ -151,6 +194,7 @@ int main(void) {
   test_errors();
   test_plan_and_step();
   test_unreachable();
+  test_wall_with_window();
   platform_write("c_api: ");
   print_u64(g_checks);
   platform_write(" checks, ");

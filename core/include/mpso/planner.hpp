@@ -1,9 +1,11 @@
 // The Modified Particle Swarm Optimisation planner (MPSO).
 //
-// A particle is a fixed-length sequence of intermediate waypoints between the
-// fixed start S and destination D; its path is S, P1 .. Pn-1, D joined by
-// straight segments. Everything is sized by the template parameters; the
-// planner holds a pointer to the caller's grid and nothing else outside itself.
+// A particle is a sequence of n intermediate waypoints between the fixed start
+// S and destination D; its path is S, P1 .. Pn, D joined by straight
+// segments. n is Params::waypoints, raised (up to MaxWaypoints) to the number
+// of turning points of the guide routes when they have more. Everything is
+// sized by the template parameters; the planner holds pointers to the
+// caller's grid and guide scratch and nothing else outside itself.
 //
 // Use: start(grid, s, d, params, seed), then step(budget) until it returns
 // something other than kRunning (or plan() to do both at once). The best path
@@ -14,7 +16,7 @@
 #include <cstdint>
 
 #include "mpso/cell.hpp"
-#include "mpso/guide_path.hpp"
+#include "mpso/guide_seeder.hpp"
 #include "mpso/lattice.hpp"
 #include "mpso/params.hpp"
 #include "mpso/path_cost.hpp"
@@ -43,16 +45,18 @@ class Planner {
 
  public:
   using Waypoints = Eigen::Matrix<float, 3, MaxWaypoints>;
-  using Scratch = GuideScratch<Grid>;
+  using Scratch = typename GuideSeeder<Grid, MaxWaypoints>::Scratch;
   static constexpr int kMaxParticles = MaxParticles;
   static constexpr int kMaxWaypoints = MaxWaypoints;
   static constexpr int kMaxPathPoints = MaxWaypoints + 2;
 
   // Validates everything and sets up the swarm; no evaluation happens yet.
   // On failure the planner is left not started and the status says why.
-  // `scratch` (optional, may be null) lets the search trace a guide route
+  // `scratch` (optional, may be null) lets the search trace guide routes
   // (Params::guide_first, or guide_after as a fallback when the swarm has no
-  // free path); it must stay valid until the search ends.
+  // free path); it must stay valid until the search ends. With a guide route
+  // that fits MaxWaypoints the search ends kOk (unless max_evaluations cut it
+  // short): the route itself is a collision-free path.
   Status start(const Grid& grid, const Cell& start_cell, const Cell& goal_cell, const Params& params,
                std::uint32_t seed, Scratch* scratch = nullptr) {
     phase_ = Phase::kIdle;
@@ -61,14 +65,13 @@ class Planner {
     if (s != Status::kOk) return s;
     grid_ = &grid;
     params_ = params;
+    n_ = params.waypoints;
     rng_ = Xorshift32(seed);
-    scratch_ = scratch;
+    guide_.reset(scratch);
     start_cell_ = start_cell;
     goal_cell_ = goal_cell;
     start_ = cell_centre(start_cell);
     goal_ = cell_centre(goal_cell);
-    guide_tried_ = false;
-    proven_unreachable_ = false;
     for (int i = 0; i < MaxWaypoints; ++i) step_[i] = 1.0F;
     const Cell e = grid.extent();
     upper_ = Vec3(static_cast<float>(e.x - 1), static_cast<float>(e.y - 1), static_cast<float>(e.z - 1));
@@ -91,19 +94,19 @@ class Planner {
     stall_reference_ = -1.0F;
     gbest_cost_ = PathCost{UINT32_MAX, 0.0F};
     guide_seeded_ = 0;
-    guide_pass_ = 0;
+    for (int& c : route_turns_) c = 0;
     phase_ = Phase::kInit;
-    if (scratch_ != nullptr && params_.guide_first) {
-      guide_tried_ = true;
-      wave_.begin(*grid_, goal_cell_, *scratch_);
+    if (guide_.available() && params_.guide_first) {
+      guide_.begin(*grid_, goal_cell_, 0);
       phase_ = Phase::kGuide;
     }
     return Status::kOk;
   }
 
   // Does at most `budget` units of work, then returns kRunning or the final
-  // status: kOk (collision-free best path), kNoPathFound, or kUnreachable
-  // (proven by the guide wave). A unit is one fitness evaluation or one
+  // status: kOk (collision-free best path), kNoPathFound, kUnreachable
+  // (proven by the guide wave) or kRouteOverCapacity (no free path, and the
+  // guide route needs more waypoints than MaxWaypoints). A unit is one fitness evaluation or one
   // refinement trial (both counted in progress().evaluations), or one layer of
   // the guide wave (counted as none); so evaluations grow by at most `budget`.
   // step(0) does nothing. Before a successful start(): kNotStarted. The grid
@@ -126,10 +129,10 @@ class Planner {
           break;
         case Phase::kRefine:
           refine_waypoint(cursor_);
-          if (++cursor_ == params_.waypoints) finish_iteration_work(true);
+          if (++cursor_ == n_) finish_iteration_work(true);
           break;
         case Phase::kGuide:
-          if (!wave_.grow(start_cell_)) finish_guide();
+          if (!guide_.grow(start_cell_)) finish_guide();
           break;
         case Phase::kIdle:
         case Phase::kDone:
@@ -157,7 +160,8 @@ class Planner {
     if (phase_ == Phase::kIdle) return Status::kNotStarted;
     if (phase_ != Phase::kDone) return Status::kRunning;
     if (gbest_cost_.feasible()) return Status::kOk;
-    return proven_unreachable_ ? Status::kUnreachable : Status::kNoPathFound;
+    if (guide_.proven_unreachable()) return Status::kUnreachable;
+    return guide_.over_capacity() ? Status::kRouteOverCapacity : Status::kNoPathFound;
   }
 
   Progress progress() const { return Progress{status(), iteration_, evaluations_, gbest_cost_, stop_reason_}; }
@@ -165,7 +169,7 @@ class Planner {
   // Best path so far: S, the waypoints, D. Before any evaluation it is the
   // straight line's end points only (count 2). Check best_cost().feasible()
   // (or status() == kOk) before flying it.
-  int best_point_count() const { return has_gbest() ? params_.waypoints + 2 : 2; }
+  int best_point_count() const { return has_gbest() ? n_ + 2 : 2; }
   Vec3 best_point(int i) const {
     if (i <= 0) return start_;
     if (i >= best_point_count() - 1) return goal_;
@@ -173,6 +177,11 @@ class Planner {
   }
   PathCost best_cost() const { return gbest_cost_; }
   const Params& params() const { return params_; }
+  // The search's waypoint count n (Params::waypoints, or more for a guide route).
+  int waypoints() const { return n_; }
+  // Most turning points of a guide route traced so far (0 before any): more
+  // than kMaxWaypoints means the route did not fit (kRouteOverCapacity).
+  int guide_turns() const { return guide_.needed_waypoints(); }
 
  private:
   enum class Phase : std::uint8_t { kIdle, kInit, kSwarm, kRefine, kGuide, kDone };
@@ -201,7 +210,8 @@ class Planner {
 
   // --- one unit of work each ---------------------------------------------
 
-  // Guide pass p (0: face wave, 1: diagonal wave) seeds particle p + 1.
+  // Guide pass p (0: face wave, 1: diagonal wave) seeds particle p + 1; its
+  // turning points wait in that particle's first columns until it is placed.
   int guide_particle(int pass) const { return params_.particles > pass + 1 ? pass + 1 : 0; }
   bool guide_seeded(int k) const {
     for (int pass = 0; pass < guide_seeded_; ++pass)
@@ -211,9 +221,12 @@ class Planner {
 
   void init_particle(int k) {
     Waypoints& x = x_[k];
-    const int n = params_.waypoints;
+    const int n = n_;
     if (guide_seeded(k)) {
-      // Already placed on the guide route by finish_guide().
+      const int pass = k == guide_particle(1) && guide_seeded_ > 1 ? 1 : 0;
+      Vec3 turns[static_cast<std::size_t>(MaxWaypoints)];
+      for (int i = 0; i < route_turns_[pass]; ++i) turns[i] = x.col(i);
+      spread_along(turns, route_turns_[pass], x);
     } else if (params_.straight_line_particle && k == 0) {
       for (int i = 0; i < n; ++i) {
         const float f = static_cast<float>(i + 1) / static_cast<float>(n + 1);
@@ -238,7 +251,7 @@ class Planner {
   void move_particle(int k) {
     Waypoints& x = x_[k];
     Waypoints& v = v_[k];
-    const int n = params_.waypoints;
+    const int n = n_;
     const float w = (params_.adaptive_inertia && improved_[k]) ? params_.inertia_improved : params_.inertia;
     const float vmax = params_.max_speed;
     for (int i = 0; i < n; ++i) {
@@ -275,7 +288,7 @@ class Planner {
     // pairs of segment tests and one re-summed path.
     ++evaluations_;
     const Vec3 prev = i == 0 ? start_ : Vec3(gbest_.col(i - 1));
-    const Vec3 next = i == params_.waypoints - 1 ? goal_ : Vec3(gbest_.col(i + 1));
+    const Vec3 next = i == n_ - 1 ? goal_ : Vec3(gbest_.col(i + 1));
     const Vec3 here = gbest_.col(i);
     const PathCost before = local_cost(prev, here, next);
     Vec3 target = 0.5F * (prev + next);
@@ -321,25 +334,28 @@ class Planner {
     }
   }
 
-  // The guide wave has ended: seed gbest with its route, or stop when it
-  // proved that no route exists.
+  // A guide wave has ended. Before the swarm (guide_first) its route waits
+  // for its particle; as the guide_after fallback it is offered to gbest at
+  // once. A wave that proved the goal unreachable ends the search.
   void finish_guide() {
     const bool before_swarm = !has_gbest();
+    const int pass = guide_.pass();
     phase_ = before_swarm ? Phase::kInit : Phase::kSwarm;
     cursor_ = 0;
-    if (!wave_.reached_start()) {
-      proven_unreachable_ = true;
+    Vec3 turns[static_cast<std::size_t>(MaxWaypoints)];
+    const int m = guide_.take_route(start_cell_, goal_cell_, turns);
+    if (m < 0) {
       finish(StopReason::kProvenUnreachable);
       return;
     }
-    Vec3 turns[static_cast<std::size_t>(MaxWaypoints)];
-    const int m = wave_.turning_points(start_cell_, goal_cell_, turns, params_.waypoints);
-    if (m < 0) return;  // not traced (cannot happen once the start is reached)
     if (before_swarm) {
-      // guide_first: each route becomes one particle's starting position.
-      spread_along(turns, m, x_[guide_particle(guide_pass_)]);
-      guide_seeded_ = guide_pass_ + 1;
+      Waypoints& x = x_[guide_particle(pass)];
+      for (int i = 0; i < m; ++i) x.col(i) = turns[i];
+      route_turns_[pass] = m;
+      guide_seeded_ = pass + 1;
+      if (m > n_) n_ = m;  // every particle gets the room the route needs
     } else {
+      if (m > n_) grow_waypoints(m);
       Waypoints guide;
       spread_along(turns, m, guide);
       ++evaluations_;
@@ -347,18 +363,36 @@ class Planner {
     }
     // The face wave's and the diagonal wave's routes often go different ways
     // round a building; the swarm keeps whichever is shorter.
-    if (guide_pass_ == 0 && params_.guide_diagonal && (!before_swarm || params_.particles > 2)) {
-      guide_pass_ = 1;
-      wave_.begin(*grid_, goal_cell_, *scratch_, GuideMoves::kAll);
+    if (pass == 0 && params_.guide_diagonal && (!before_swarm || params_.particles > 2)) {
+      guide_.begin(*grid_, goal_cell_, 1);
       phase_ = Phase::kGuide;
       return;
     }
     if (before_swarm) return;
     // Restart the swarm around the best route.
     for (int k = 0; k < params_.particles; ++k) {
-      for (int i = 0; i < params_.waypoints; ++i)
+      for (int i = 0; i < n_; ++i)
         for (int a = 0; a < 3; ++a) x_[k](a, i) = gbest_(a, i) + rng_.uniform(-1.0F, 1.0F);
       settle(x_[k]);
+    }
+  }
+
+  // The guide_after fallback found a route with more turning points than the
+  // swarm's n: gbest keeps its path with n' > n points (its segments split,
+  // one evaluation), every pbest becomes that path, the new velocity columns
+  // start at rest.
+  void grow_waypoints(int n) {
+    const int old = n_;
+    Vec3 pts[static_cast<std::size_t>(MaxWaypoints)];
+    for (int i = 0; i < old; ++i) pts[i] = gbest_.col(i);
+    n_ = n;
+    spread_along(pts, old, gbest_);
+    ++evaluations_;
+    gbest_cost_ = evaluate(gbest_);
+    for (int k = 0; k < params_.particles; ++k) {
+      for (int i = old; i < n_; ++i) v_[k].col(i) = Vec3::Zero();
+      pbest_[k] = gbest_;
+      pbest_cost_[k] = gbest_cost_;
     }
   }
 
@@ -371,7 +405,7 @@ class Planner {
     pts[count++] = start_;
     for (int i = 0; i < m; ++i) pts[count++] = turns[i];
     pts[count++] = goal_;
-    while (count < params_.waypoints + 2) {
+    while (count < n_ + 2) {
       int longest = 0;
       float best = -1.0F;
       for (int j = 0; j + 1 < count; ++j) {
@@ -387,7 +421,7 @@ class Planner {
       pts[longest + 1] = mid;
       ++count;
     }
-    for (int i = 0; i < params_.waypoints; ++i) out.col(i) = pts[i + 1];
+    for (int i = 0; i < n_; ++i) out.col(i) = pts[i + 1];
   }
 
   static bool exact_midpoint(const Vec3& a, const Vec3& b) {
@@ -403,9 +437,8 @@ class Planner {
     if (!gbest_cost_.feasible()) {
       stall_reference_ = -1.0F;  // the error factor only measures progress of free paths
       stall_since_ = iteration_;
-      if (scratch_ != nullptr && params_.guide_after != 0U && !guide_tried_ && iteration_ >= params_.guide_after) {
-        guide_tried_ = true;
-        wave_.begin(*grid_, goal_cell_, *scratch_);
+      if (guide_.available() && params_.guide_after != 0U && !guide_.tried() && iteration_ >= params_.guide_after) {
+        guide_.begin(*grid_, goal_cell_, 0);
         phase_ = Phase::kGuide;
         return;
       }
@@ -431,7 +464,7 @@ class Planner {
   // particle starts as a path that goes forward rather than a zig-zag.
   void sort_along_route(Waypoints& x) const {
     const Vec3 dir = goal_ - start_;
-    const int n = params_.waypoints;
+    const int n = n_;
     for (int i = 1; i < n; ++i) {
       const Vec3 key = x.col(i);
       const float kp = along(key, dir);
@@ -454,7 +487,7 @@ class Planner {
 
   // Clamp into the grid, round onto the lattice, repair waypoints in obstacles.
   void settle(Waypoints& x) const {
-    for (int i = 0; i < params_.waypoints; ++i) {
+    for (int i = 0; i < n_; ++i) {
       Vec3 p = x.col(i);
       clamp_to_grid(p);
       snap(p);
@@ -513,8 +546,8 @@ class Planner {
   PathCost evaluate(const Waypoints& x, std::uint32_t cap = UINT32_MAX - kMaxBlockedPerSegment) const {
     PathCost total{0U, 0.0F};
     Vec3 prev = start_;
-    for (int i = 0; i <= params_.waypoints; ++i) {
-      const Vec3 next = i == params_.waypoints ? goal_ : Vec3(x.col(i));
+    for (int i = 0; i <= n_; ++i) {
+      const Vec3 next = i == n_ ? goal_ : Vec3(x.col(i));
       const std::uint32_t room = cap - total.blocked_cells + 1U;
       const PathCost c = segment_cost(*grid_, prev, next, room < kMaxBlockedPerSegment ? room : kMaxBlockedPerSegment);
       total.blocked_cells += c.blocked_cells;
@@ -529,8 +562,8 @@ class Planner {
   float path_length(const Waypoints& x) const {
     float length = 0.0F;
     Vec3 prev = start_;
-    for (int i = 0; i <= params_.waypoints; ++i) {
-      const Vec3 next = i == params_.waypoints ? goal_ : Vec3(x.col(i));
+    for (int i = 0; i <= n_; ++i) {
+      const Vec3 next = i == n_ ? goal_ : Vec3(x.col(i));
       length = length + segment_length(prev, next);
       prev = next;
     }
@@ -558,15 +591,13 @@ class Planner {
   static constexpr float kMaxPatternStep = 4.0F;  // cells
 
   const Grid* grid_ = nullptr;
-  Scratch* scratch_ = nullptr;
-  GuideWave<Grid> wave_{};
+  GuideSeeder<Grid, MaxWaypoints> guide_{};
   Cell start_cell_{0, 0, 0};
   Cell goal_cell_{0, 0, 0};
-  bool guide_tried_ = false;
-  int guide_seeded_ = 0;  // guide passes whose route seeds a particle
-  int guide_pass_ = 0;
-  bool proven_unreachable_ = false;
+  int guide_seeded_ = 0;     // guide passes whose route seeds a particle
+  int route_turns_[2] = {};  // turning points of each pass's route, waiting in its particle
   Params params_{};
+  int n_ = 0;  // waypoints per particle in this search
   Xorshift32 rng_{};
   Vec3 start_{Vec3::Zero()};
   Vec3 goal_{Vec3::Zero()};

@@ -19,10 +19,11 @@ enum class Status : std::uint8_t {
   kNotStarted,        // step() or a result was asked for before a successful start()
   kUnreachable,       // proven: no free, face-connected route joins start and goal
   kNoPathFound,       // the search ended without a collision-free path
+  kRouteOverCapacity, // no collision-free path, and the guide route has more turns than MaxWaypoints
 };
 
 // Number of enumerators; keep in step with the enum (a test walks them all).
-constexpr std::uint8_t kStatusCount = 12;
+constexpr std::uint8_t kStatusCount = 13;
 
 constexpr const char* status_message(Status s) {
   switch (s) {
@@ -38,6 +39,9 @@ constexpr const char* status_message(Status s) {
     case Status::kNotStarted: return "planner not started";
     case Status::kUnreachable: return "goal unreachable: no free route joins start and goal";
     case Status::kNoPathFound: return "no collision-free path found";
+    case Status::kRouteOverCapacity:
+      return "no collision-free path within the waypoint capacity: the guide route has more turning points than "
+             "the planner's compiled MaxWaypoints";
   }
   return "unknown status";
 }
@@ -57,6 +61,7 @@ constexpr const char* status_name(Status s) {
     case Status::kNotStarted: return "not_started";
     case Status::kUnreachable: return "unreachable";
     case Status::kNoPathFound: return "no_path";
+    case Status::kRouteOverCapacity: return "route_over_capacity";
   }
   return "unknown";
 }

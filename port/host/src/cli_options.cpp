@@ -29,7 +29,8 @@ const char* cli_usage() {
          "                 [--particles N] [--waypoints N] [--max-iterations N] [--clearance K]\n"
          "                 [--scen FILE.3dscen --index K]\n"
          "SCENARIO is a JSON scenario or a Moving AI .3dmap (which needs --scen and --index).\n"
-         "The tuned preset's guide routes are traced on worlds of up to 256^3 cells.\n"
+         "The tuned preset traces its guide routes on every world; a route with more turning points than\n"
+         "--waypoints raises the waypoint count, up to this build's waypoint capacity.\n"
          "Exit status: 0 path found, 2 bad input, 3 no path (no_path or unreachable).\n";
 }
 

@@ -132,7 +132,12 @@ int run(int argc, char** argv) {
   }
   const mpso::Status st = outcome.status;
   outcome.result.status = mpso::status_name(st);
-  const bool searched = st == mpso::Status::kOk || st == mpso::Status::kNoPathFound || st == mpso::Status::kUnreachable;
+  const bool searched = st == mpso::Status::kOk || st == mpso::Status::kNoPathFound ||
+                        st == mpso::Status::kUnreachable || st == mpso::Status::kRouteOverCapacity;
+  if (st == mpso::Status::kRouteOverCapacity) {
+    (void)std::fprintf(stderr, "mpso-plan: %s: the guide route has %d turning points, this build holds %d waypoints\n",
+                       mpso::status_message(st), outcome.guide_turns, mpso_host::kMaxWaypoints);
+  }
   if (!searched) {
     std::string m = mpso::status_message(st);
     if (!outcome.detail.empty()) m += ": " + outcome.detail;

@@ -3,7 +3,7 @@
 //
 // The grids, the reachability scratch grid and the planner live in static
 // storage, one set per capacity: the Moving AI A1 map alone is 11 MB of bits
-// per grid (four grids: world, reachability proof, two for the guide route),
+// per grid (world, reachability proof, and the guide's two label planes),
 // far beyond any stack, and a fixed set of sizes is what a target would have.
 #pragma once
 
@@ -17,11 +17,11 @@
 
 namespace mpso_host {
 
-// Planner capacity of the front end; --particles/--waypoints above it are bad input.
+// Planner capacity of the front end; --particles/--waypoints above it are bad
+// input. The waypoint capacity is the room a guide route may take: the search
+// raises its waypoint count to the route's turning points, up to this.
 constexpr int kMaxParticles = 32;
-constexpr int kMaxWaypoints = 32;
-// Worlds up to this many cells get the planner's guide-route fallback (see run_on).
-constexpr std::uint64_t kMaxGuideCells = std::uint64_t{1} << 24U;
+constexpr int kMaxWaypoints = 64;
 
 struct RunRequest {
   const Scenario* scenario;
@@ -38,6 +38,7 @@ struct RunOutcome {
   std::string capacity;   // "25x25x25", ...
   std::string detail;     // what a bad-input status refers to, when the status alone does not say
   mpso::StopReason stop = mpso::StopReason::kNone;
+  int guide_turns = 0;  // most turning points of a guide route
 };
 
 template <int NX, int NY, int NZ>
@@ -89,12 +90,7 @@ RunOutcome run_on(const RunRequest& req) {
 
   t0 = std::chrono::steady_clock::now();
   auto& planner = ws.planner;
-  // The guide wave sweeps the whole extent once per layer: seconds up to
-  // 256^3 cells, minutes on a Moving AI map, so larger worlds go without it.
-  const auto cells = static_cast<std::uint64_t>(s.extent[0]) * static_cast<std::uint64_t>(s.extent[1]) *
-                     static_cast<std::uint64_t>(s.extent[2]);
-  auto* guide = cells <= kMaxGuideCells ? &ws.guide : nullptr;
-  out.status = planner.start(ws.grid, s.start, s.goal, req.params, req.seed, guide);
+  out.status = planner.start(ws.grid, s.start, s.goal, req.params, req.seed, &ws.guide);
   if (out.status != mpso::Status::kOk) return out;
   // One evaluation per step: the same search as plan() (the budget only cuts
   // the work into pieces), sampled after every iteration for the plot.
@@ -119,6 +115,7 @@ RunOutcome run_on(const RunRequest& req) {
   out.result.iterations = p.iteration;
   out.stop = p.stop_reason;
   out.result.evaluations = p.evaluations;
+  out.guide_turns = planner.guide_turns();
   if (st == mpso::Status::kOk) {
     out.result.length = p.best.length;
     for (int i = 0; i < planner.best_point_count(); ++i) {

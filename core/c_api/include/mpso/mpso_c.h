@@ -1,9 +1,12 @@
 /* C interface of the MPSO planner for flight software written in C.
  *
  * Fixed-size, statically allocated instances: MPSO_C_INSTANCES planners, each
- * with its own occupancy grid of capacity MPSO_C_GRID^3 cells, a scratch grid
- * for the reachability proof, MPSO_C_MAX_PARTICLES particles of
- * MPSO_C_MAX_WAYPOINTS waypoints. No heap, no exceptions, and no static
+ * with its own occupancy grid of MPSO_C_GRID_X x _Y x _Z cells, a scratch grid
+ * for the reachability proof, the guide scratch (two bit planes, lent to every
+ * search, as on the host), MPSO_C_MAX_PARTICLES particles of up to
+ * MPSO_C_MAX_WAYPOINTS waypoints. The capacities are macros an integrator may
+ * define (the same values for mpso_c.cpp and every file that includes this
+ * header; CMake: the MPSO_C_* cache variables). No heap, no exceptions, and no static
  * constructors (an instance is built in place on first use, so C start-up
  * code without C++ init arrays works). Not thread-safe: one task owns one
  * instance, and the first mpso_get_instance() of each index must not race. Every function returns an mpso_status (or a value documented
@@ -12,8 +15,10 @@
  * Flow: mpso_instance(i) -> mpso_grid_reset/fill_box/set (or
  * mpso_grid_load_paper) -> mpso_start -> mpso_step(budget) until it returns
  * something other than MPSO_RUNNING (or mpso_plan for both). The best path
- * so far is readable at any time with mpso_best_point(). Changing the grid
- * of a started instance stops it (MPSO_NOT_STARTED until the next start). */
+ * so far is readable with mpso_best_point() while the search runs and after
+ * MPSO_OK; after any other final status the readers return no points, so
+ * flight code cannot fly a path that collides. Changing the grid of a started
+ * instance stops it (MPSO_NOT_STARTED until the next start). */
 #ifndef MPSO_C_H
 #define MPSO_C_H
 
@@ -23,11 +28,28 @@
 extern "C" {
 #endif
 
-#define MPSO_C_GRID 25          /* grid capacity per axis, cells */
+#ifndef MPSO_C_GRID
+#define MPSO_C_GRID 25 /* default grid capacity per axis, cells */
+#endif
+#ifndef MPSO_C_GRID_X
+#define MPSO_C_GRID_X MPSO_C_GRID
+#endif
+#ifndef MPSO_C_GRID_Y
+#define MPSO_C_GRID_Y MPSO_C_GRID
+#endif
+#ifndef MPSO_C_GRID_Z
+#define MPSO_C_GRID_Z MPSO_C_GRID
+#endif
+#ifndef MPSO_C_MAX_PARTICLES
 #define MPSO_C_MAX_PARTICLES 10
-#define MPSO_C_MAX_WAYPOINTS 8  /* intermediate waypoints; a path has up to 10 points */
+#endif
+#ifndef MPSO_C_MAX_WAYPOINTS
+#define MPSO_C_MAX_WAYPOINTS 8 /* intermediate waypoints; a path has up to MPSO_C_MAX_WAYPOINTS + 2 points */
+#endif
 #define MPSO_C_MAX_PATH_POINTS (MPSO_C_MAX_WAYPOINTS + 2)
+#ifndef MPSO_C_INSTANCES
 #define MPSO_C_INSTANCES 2
+#endif
 
 /* Same values as mpso::Status. */
 typedef enum mpso_status {
@@ -43,7 +65,8 @@ typedef enum mpso_status {
   MPSO_NOT_STARTED = 9,
   MPSO_UNREACHABLE = 10,    /* proven: no free route joins start and goal */
   MPSO_NO_PATH_FOUND = 11,  /* the search ended without a collision-free path */
-  MPSO_STATUS_COUNT = 12
+  MPSO_ROUTE_OVER_CAPACITY = 12, /* no free path; the guide route needs more than MPSO_C_MAX_WAYPOINTS */
+  MPSO_STATUS_COUNT = 13
 } mpso_status;
 
 typedef enum mpso_stop_reason {
@@ -85,6 +108,8 @@ typedef struct mpso_params {
   uint8_t refine_gbest;           /* 0 or 1 */
   uint32_t max_evaluations;       /* 0 = no cap beyond max_iterations */
   uint16_t guide_after;           /* 0 = never */
+  uint8_t guide_first;            /* 0 or 1: trace the guide routes before the swarm */
+  uint8_t guide_diagonal;         /* 0 or 1: a second route over all 26 moves */
 } mpso_params;
 
 typedef struct mpso_progress {
@@ -94,6 +119,8 @@ typedef struct mpso_progress {
   uint32_t blocked_cells;   /* of the best path so far; 0 = collision-free */
   float length;             /* of the best path so far, cells */
   mpso_stop_reason stop_reason;
+  uint16_t waypoints;       /* intermediate waypoints of this search (more than asked for a guide route) */
+  uint16_t guide_turns;     /* most turning points of a guide route; > MPSO_C_MAX_WAYPOINTS: did not fit */
 } mpso_progress;
 
 typedef struct mpso_instance mpso_instance; /* opaque, statically allocated */
@@ -130,7 +157,10 @@ mpso_status mpso_plan(mpso_instance* inst, mpso_cell start, mpso_cell goal, cons
                       uint32_t seed, mpso_progress* progress);
 mpso_status mpso_get_progress(const mpso_instance* inst, mpso_progress* progress);
 
-/* Best path so far: point 0 is the start, point count-1 the goal. */
+/* Best path so far: point 0 is the start, point count-1 the goal. While
+ * MPSO_RUNNING it may still collide (progress.blocked_cells > 0); after a final
+ * status other than MPSO_OK the count is 0 and mpso_best_point returns that
+ * status. */
 int mpso_best_point_count(const mpso_instance* inst);
 mpso_status mpso_best_point(const mpso_instance* inst, int index, mpso_point* out);
 
