@@ -1,25 +1,43 @@
 # Instruction benchmarks under qemu (added by port/ in cross builds); run
-# bench/qemu/run.sh for the table in bench/qemu/results.md.
+# bench/qemu/run.sh for the table in bench/qemu/results.md (and results.csv).
 add_executable(mpso_qemu_bench bench.cpp)
 target_link_libraries(mpso_qemu_bench PRIVATE mpso::core mpso::warnings mpso::platform)
 
-# The planner's own code and data, at the build's optimisation and at -Os.
-add_library(mpso_planner_size OBJECT planner_size.cpp)
-target_link_libraries(mpso_planner_size PRIVATE mpso::core mpso::warnings)
-add_library(mpso_planner_size_os OBJECT planner_size.cpp)
-target_link_libraries(mpso_planner_size_os PRIVATE mpso::core mpso::warnings)
-target_compile_options(mpso_planner_size_os PRIVATE -Os)
-add_custom_target(mpso_bench_all ALL DEPENDS mpso_qemu_bench mpso_planner_size mpso_planner_size_os)
+# The planner's own code and data, at the build's optimisation and at -Os,
+# with the guide scratch lent (the default) and without it (the swarm alone).
+set(mpso_size_objects "")
+foreach(variant IN ITEMS scratch alone)
+  foreach(opt IN ITEMS o3 os)
+    set(name mpso_planner_size_${variant}_${opt})
+    add_library(${name} OBJECT planner_size.cpp)
+    target_link_libraries(${name} PRIVATE mpso::core mpso::warnings)
+    if(variant STREQUAL "scratch")
+      target_compile_definitions(${name} PRIVATE MPSO_SIZE_SCRATCH=1)
+    else()
+      target_compile_definitions(${name} PRIVATE MPSO_SIZE_SCRATCH=0)
+    endif()
+    if(opt STREQUAL "os")
+      target_compile_options(${name} PRIVATE -Os)
+    endif()
+    list(APPEND mpso_size_objects ${name})
+  endforeach()
+endforeach()
+add_custom_target(mpso_bench_all ALL DEPENDS mpso_qemu_bench ${mpso_size_objects})
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/bench-files.txt CONTENT
 "bench=$<TARGET_FILE:mpso_qemu_bench>
-planner_object=$<TARGET_OBJECTS:mpso_planner_size>
-planner_object_os=$<TARGET_OBJECTS:mpso_planner_size_os>
+planner_object=$<TARGET_OBJECTS:mpso_planner_size_scratch_o3>
+planner_object_os=$<TARGET_OBJECTS:mpso_planner_size_scratch_os>
+planner_alone_object=$<TARGET_OBJECTS:mpso_planner_size_alone_o3>
+planner_alone_object_os=$<TARGET_OBJECTS:mpso_planner_size_alone_os>
 size=${CMAKE_SIZE}
 ")
 
 if(BUILD_TESTING)
+  # Seed 1 of every row; the program exits non-zero if a plan fails, and the
+  # output must show the default configuration (tuned + scratch) and the end.
   add_test(NAME bench_qemu_smoke COMMAND mpso_qemu_bench quick)
-  set_tests_properties(bench_qemu_smoke PROPERTIES PASS_REGULAR_EXPRESSION "preset=tuned seed=1 status=ok")
+  set_tests_properties(bench_qemu_smoke PROPERTIES
+    PASS_REGULAR_EXPRESSION "preset=tuned scratch=0 seed=1 status=ok.*preset=tuned scratch=1 seed=1 status=ok.*bench-done plans=6 failures=0")
 endif()
 
 if(MPSO_BOARD MATCHES "^mps2-")

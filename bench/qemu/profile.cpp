@@ -1,6 +1,8 @@
-// PC-sampling profile of one full plan (paper-env2, tuned preset, seed 1) on
-// Cortex-M under qemu -icount: SysTick samples the PC every 25 ticks (1,000
-// retired instructions on mps2); profile.sh maps the PCs to functions.
+// PC-sampling profile of one full plan (paper-env2, seed 1) on Cortex-M under
+// qemu -icount: SysTick samples the PC every 25 ticks (1,000 retired
+// instructions on mps2); profile.sh maps the PCs to functions. Argument:
+// "paper", "tuned" (the swarm alone) or "tuned-scratch" (the default: tuned
+// with the guide scratch lent; also when no argument is given).
 #include <cstdint>
 
 #include "mpso/mpso.hpp"
@@ -15,6 +17,7 @@ using Planner = mpso::Planner<Grid, 10, 8>;
 
 Grid g_grid;
 Planner g_planner;
+Planner::Scratch g_scratch;
 constexpr std::size_t kCapacity = 200000;
 std::uint32_t g_samples[kCapacity];
 
@@ -22,14 +25,20 @@ std::uint32_t g_samples[kCapacity];
 
 int main(int argc, char** argv) {
   platform_setup();
-  const bool paper = argc > 1 && argv[1][0] == 'p';
+  const char* const mode = argc > 1 ? argv[1] : "tuned-scratch";
+  const bool paper = mode[0] == 'p';
+  bool scratch = !paper;  // "tuned" exactly: no scratch
+  if (mode[0] == 't' && mode[1] == 'u' && mode[2] == 'n' && mode[3] == 'e' && mode[4] == 'd' && mode[5] == '\0')
+    scratch = false;
   if (mpso::load_environment(mpso::kPaperEnv2, g_grid) != mpso::Status::kOk) return 1;
   platform_profile_start(g_samples, kCapacity, 25U);
   const mpso::Status s = g_planner.plan(g_grid, mpso::kPaperEnv2.start, mpso::kPaperEnv2.goal,
-                                        paper ? mpso::paper_preset() : mpso::tuned_preset(), 1U);
+                                        paper ? mpso::paper_preset() : mpso::tuned_preset(), 1U,
+                                        scratch ? &g_scratch : nullptr);
   const std::size_t n = platform_profile_stop();
   platform_write("profile status=");
   platform_write(mpso::status_name(s));
+  platform_write(scratch ? " scratch=1" : " scratch=0");
   platform_write(" samples=");
   print_u64(n);
   platform_write(" period=1000\n");

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Where the planner's instructions go on a Cortex-M target (default cortex-m4f):
-#   bench/qemu/profile.sh [preset-name] [paper|tuned]
+#   bench/qemu/profile.sh [preset-name] [paper|tuned|tuned-scratch]
+# (default tuned-scratch: the tuned preset with the guide scratch lent; tuned
+# is the swarm alone). Builds in ${MPSO_BENCH_BUILD_ROOT:-build}/<preset>.
 # Samples the PC every 1,000 retired instructions (qemu -icount shift=0) over one
 # full plan of paper-env2 and prints the share of samples per function, inlined
 # functions attributed to themselves (addr2line -i, innermost frame).
@@ -8,11 +10,12 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 cd "$root"
 t="${1:-cortex-m4f}"
-which="${2:-tuned}"
-cmake --preset "$t" >/dev/null
-cmake --build "build/$t" -j 2 --target mpso_qemu_profile >/dev/null
-elf="build/$t/bench/qemu/mpso_qemu_profile"
-machine="$(sed -n 's/^MPSO_QEMU_MACHINE:[A-Z]*=//p' "build/$t/CMakeCache.txt")"
+which="${2:-tuned-scratch}"
+dir="${MPSO_BENCH_BUILD_ROOT:-build}/$t"
+cmake --preset "$t" -B "$dir" >/dev/null
+cmake --build "$dir" -j 2 --target mpso_qemu_profile >/dev/null
+elf="$dir/bench/qemu/mpso_qemu_profile"
+machine="$(sed -n 's/^MPSO_QEMU_MACHINE:[A-Z]*=//p' "$dir/CMakeCache.txt")"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 MPSO_QEMU_ICOUNT=1 port/tools/qemu-run.sh "$machine" "$elf" "$which" > "$tmp/out.txt"

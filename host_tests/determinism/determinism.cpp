@@ -4,6 +4,8 @@
 // everything. The same source runs on the host and on every target; the test
 // compares the two outputs line by line (compare_digests.cmake). No printf, no
 // heap: it links with the firmware's no-allocator platform on bare metal.
+// Presets: paper, tuned (the swarm alone) and tuned-scratch (tuned with the
+// guide scratch lent: the default configuration, guide waves and all).
 #include <cstddef>
 #include <cstdint>
 
@@ -19,6 +21,7 @@ using Planner = mpso::Planner<Grid, 10, 8>;
 Grid g_grid;
 Grid g_reached;
 Planner g_planner;
+Planner::Scratch g_scratch;  // lent to the "tuned-scratch" cases; static, never on the stack
 
 struct Fnv {
   std::uint64_t h = 14695981039346656037ULL;
@@ -106,16 +109,18 @@ constexpr World kWorlds[] = {
 struct Preset {
   const char* name;
   mpso::Params params;
+  bool scratch;  // lend g_scratch (guide routes, unreachability proof)
 };
 constexpr Preset kPresets[] = {
-    {"paper", mpso::paper_preset()},
-    {"tuned", mpso::tuned_preset()},
+    {"paper", mpso::paper_preset(), false},
+    {"tuned", mpso::tuned_preset(), false},
+    {"tuned-scratch", mpso::tuned_preset(), true},
 };
 constexpr std::uint32_t kSeeds[] = {1U, 7U, 0xC0FFEEU};
 
 std::uint64_t run_case(const World& w, const Preset& p, std::uint32_t seed, std::uint32_t budget) {
   // Incremental stepping with a small budget must give what one call gives.
-  mpso::Status s = g_planner.start(g_grid, w.start, w.goal, p.params, seed);
+  mpso::Status s = g_planner.start(g_grid, w.start, w.goal, p.params, seed, p.scratch ? &g_scratch : nullptr);
   if (s == mpso::Status::kOk) {
     do {
       s = g_planner.step(budget);

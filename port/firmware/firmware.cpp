@@ -1,5 +1,6 @@
 // Bare-metal example firmware, a template for integration: plans the paper's
-// environment 2 with the tuned preset, a bounded slice of work per "tick"
+// environment 2 with the default configuration (the tuned preset with the
+// guide scratch lent, as on the host), a bounded slice of work per "tick"
 // (as an RTOS task or main loop would), and prints the waypoints over
 // semihosting. Links with no C library and no allocator (see CMakeLists.txt):
 // everything is static, output goes through the tiny formatter in port/.
@@ -15,9 +16,11 @@ using Grid = mpso::OccupancyGrid<25, 25, 25>;
 using Planner = mpso::Planner<Grid, 10, 8>;
 
 // All planner state is static: sizes are known at link time (see size output).
+// The scratch holds the guide's waves; a wave that stops growing proves the
+// goal unreachable (kUnreachable), so no separate reachability grid is needed.
 Grid g_grid;
-Grid g_reached;
 Planner g_planner;
+Planner::Scratch g_scratch;
 
 constexpr std::uint32_t kSeed = 1U;
 constexpr std::uint32_t kEvaluationsPerTick = 25U;  // bounded work per call of step()
@@ -46,9 +49,7 @@ int main() {
   const mpso::EnvironmentSpec& env = mpso::kPaperEnv2;
   mpso::Status s = mpso::load_environment(env, g_grid);
   if (s != mpso::Status::kOk) return fail("load", s);
-  s = mpso::check_reachable(g_grid, env.start, env.goal, g_reached);
-  if (s != mpso::Status::kOk) return fail("reachability", s);
-  s = g_planner.start(g_grid, env.start, env.goal, mpso::tuned_preset(), kSeed);
+  s = g_planner.start(g_grid, env.start, env.goal, mpso::tuned_preset(), kSeed, &g_scratch);
   if (s != mpso::Status::kOk) return fail("start", s);
 
   const std::uint64_t t0 = platform_counter();
@@ -58,10 +59,13 @@ int main() {
     ++ticks;
   } while (s == mpso::Status::kRunning);
   const std::uint64_t t1 = platform_counter();
+  if (s != mpso::Status::kOk && s != mpso::Status::kNoPathFound) return fail("plan", s);  // e.g. kUnreachable
 
   const mpso::Progress p = g_planner.progress();
   print("mpso-firmware: ");
   print(env.name);
+  print(" preset=tuned scratch=1 scratch_bytes=");
+  print_u(sizeof(Planner::Scratch));
   print(" status=");
   print(mpso::status_name(s));
   print(" ticks=");
