@@ -12,9 +12,13 @@ import subprocess
 import sys
 from collections import defaultdict
 
-PLANNER_ORDER = ["thetastar", "astar", "mpso-tuned", "mpso-paper", "pso-plain",
-                 "ompl-rrtconnect", "ompl-rrtstar", "ompl-informedrrtstar", "ompl-bitstar"]
-OMPL = [p for p in PLANNER_ORDER if p.startswith("ompl-")]
+OMPL_RAW = ["ompl-rrtconnect", "ompl-rrtstar", "ompl-informedrrtstar", "ompl-bitstar"]
+# OMPL's PathSimplifier run inside the same wall-time budget (mpso-bench: solve()
+# for a share of the budget, simplification in the rest): the equal-time reference.
+SIMPLIFY = "+simplify"
+OMPL_SIMPLIFIED = [p + SIMPLIFY for p in OMPL_RAW]
+PLANNER_ORDER = ["thetastar", "astar", "mpso-tuned", "mpso-paper", "pso-plain"] + OMPL_RAW + OMPL_SIMPLIFIED
+OMPL = OMPL_RAW + OMPL_SIMPLIFIED
 
 
 def load(path):
@@ -93,11 +97,12 @@ def summarise(rows):
 COLOURS = {"mpso-tuned": "#d62728", "mpso-paper": "#ff7f0e", "pso-plain": "#bcbd22", "astar": "#1f77b4",
            "thetastar": "#17becf", "ompl-rrtconnect": "#2ca02c", "ompl-rrtstar": "#9467bd",
            "ompl-informedrrtstar": "#8c564b", "ompl-bitstar": "#e377c2"}
+COLOURS.update({p + SIMPLIFY: COLOURS[p] for p in OMPL_RAW})  # same colour, dashed line
 
 
 def svg_line_chart(path, title, xlabel, ylabel, series, logx=False, logy=False, hline=None):
     """series: list of (name, [(x, y), ...]). Writes a self-contained SVG."""
-    W, H, L, R, T, B = 760, 460, 80, 200, 40, 60
+    W, H, L, R, T, B = 820, 460, 80, 260, 40, 60
     pts = [(x, y) for _, s in series for x, y in s if y is not None and y > 0 and x > 0]
     if not pts:
         return False
@@ -158,7 +163,7 @@ def svg_line_chart(path, title, xlabel, ylabel, series, logx=False, logy=False, 
         if not s:
             continue
         c = COLOURS.get(name.split(" ")[0], "#444")
-        dash = ' stroke-dasharray="6,3"' if "(" in name else ""
+        dash = ' stroke-dasharray="6,3"' if "(" in name or SIMPLIFY in name else ""
         d = " ".join("%s%.1f,%.1f" % ("M" if j == 0 else "L", px(x), py(y)) for j, (x, y) in enumerate(s))
         out.append('<path d="%s" fill="none" stroke="%s" stroke-width="2"%s/>' % (d, c, dash))
         for x, y in s:
@@ -212,7 +217,9 @@ def main():
               "lie on the 1/256 lattice and every segment must pass `mpso::segment_free` on the core's grid. "
               "*Success* counts only paths that pass. Lengths are relative to Theta* on the same world "
               "(below 1 means shorter than Theta*, which is any-angle but not optimal). OMPL rows are the planners' "
-              "raw paths (no OMPL path simplification) after a %s ms budget; the MPSO rows run to their own stop "
+              "raw paths after a %s ms budget, and (`+simplify`) the same planners with OMPL's PathSimplifier run "
+              "inside the same wall-time budget (solve() for a share of it, simplification in the rest; every "
+              "simplification step re-checked with the exact segment rule); the MPSO rows run to their own stop "
               "(convergence or iteration cap). Evaluations: fitness evaluations for MPSO/PSO, segment tests for "
               "A*/Theta*, state+motion validity calls for OMPL. Memory: *static* = `sizeof(Planner)` plus an exact-fit "
               "bit grid (the whole footprint of the core: no heap); *counted* = peak bytes of the search's own arrays plus "
@@ -287,22 +294,30 @@ def main():
                 md.append("| %s | %g | %s |" % (g, b, " | ".join(cells)))
         md.append("")
         md.append("Cells: solved/worlds, mean (worst) length / Theta*.\n")
+        md += simplification_table(runs, groups, budgets)
+        vs_best, lines = equal_time_vs_best(runs, groups, budgets)
+        md += lines
         if anytime:
+            refs = anytime_refs(anytime)
             md.append("### Time for MPSO to reach the best OMPL length of the %g ms budget\n" % top_budget)
-            md.append("| family | preset | worlds with an OMPL path | MPSO reached it | within %g ms (10x sooner) | median time ms |" % (top_budget / 10))
-            md.append("|---|---|---|---|---|---|")
+            md.append("Reference per world: the shortest path any OMPL planner of that kind returned at the %g ms budget. "
+                      "Cells: worlds with such a path, MPSO reached it, within %g ms (10x sooner), median time ms.\n"
+                      % (top_budget, top_budget / 10))
+            md.append("| family | preset | " + " | ".join(label for label, _, _ in refs) + " |")
+            md.append("|---|---|" + "---|" * len(refs))
             ag = defaultdict(list)
             for r in anytime:
                 ag[(group_key(r), r["planner"])].append(r)
             for g in groups:
                 for p in ("mpso-tuned", "mpso-paper"):
-                    rows = [r for r in ag.get((g, p), []) if float(r["ompl_best"]) > 0]
                     if not ag.get((g, p)):
                         continue
-                    reached = [float(r["mpso_time_to_ompl_best_ms"]) for r in rows if float(r["mpso_time_to_ompl_best_ms"]) >= 0]
-                    fast = sum(1 for t in reached if t <= top_budget / 10)
-                    md.append("| %s | %s | %d | %d | %d | %s |" % (g, p, len(rows), len(reached), fast,
-                                                                   fmt_ms(statistics.median(reached)) if reached else "–"))
+                    cells = []
+                    for _, best_col, time_col in refs:
+                        n, reached, fast = time_to_ompl(ag[(g, p)], best_col, time_col, top_budget)
+                        cells.append("%d, %d, %d, %s" % (n, len(reached), fast,
+                                                         fmt_ms(statistics.median(reached)) if reached else "–"))
+                    md.append("| %s | %s | %s |" % (g, p, " | ".join(cells)))
             md.append("")
 
     # Moving AI
@@ -404,7 +419,7 @@ def main():
             md.append("## Equal-time plot\n\n![equal time](equal_time_%s.svg)\n\nSuccess counts are in the equal-time table; "
                       "a planner with few solved worlds can look short here.\n" % g)
 
-    md.append(bars(by, groups, anytime, mai, final, top_budget))
+    md.append(bars(by, groups, anytime, mai, final, top_budget, vs_best if budgets else {}))
     with open(os.path.join(res, "report.md"), "w") as f:
         f.write("\n".join(md) + "\n")
     print("wrote %s/report.md" % res)
@@ -418,7 +433,126 @@ def machine_block(res):
     return ""
 
 
-def bars(by, groups, anytime, mai, final, top_budget):
+def anytime_refs(anytime):
+    """(label, best column, time column) of the OMPL references in anytime.csv. Files written
+    before the simplified variants existed have one reference, over the raw planners."""
+    if anytime and "ompl_raw_best" in anytime[0]:
+        return [("best simplified OMPL (reference)", "ompl_best", "mpso_time_to_ompl_best_ms"),
+                ("best raw OMPL", "ompl_raw_best", "mpso_time_to_ompl_raw_best_ms")]
+    return [("best raw OMPL", "ompl_best", "mpso_time_to_ompl_best_ms")]
+
+
+def time_to_ompl(rows, best_col, time_col, top_budget):
+    """Worlds with an OMPL path, MPSO's times to reach its length, how many within top_budget / 10."""
+    rows = [r for r in rows if float(r[best_col]) > 0]
+    reached = [float(r[time_col]) for r in rows if float(r[time_col]) >= 0]
+    return len(rows), reached, sum(1 for t in reached if t <= top_budget / 10)
+
+
+def simplification_table(runs, groups, budgets):
+    """Raw against simplified OMPL, per planner and budget: lengths, what the simplifier did."""
+    rb = defaultdict(list)
+    for r in runs:
+        if r["planner"].startswith("ompl-") and float(r["budget_ms"]) > 0:
+            rb[(group_key(r), float(r["budget_ms"]), r["planner"])].append(r)
+    if not any(p.endswith(SIMPLIFY) for _, _, p in rb):
+        return []
+    md = ["### OMPL raw against simplified (same wall-time budget)\n",
+          "Simplified = solve() for a share of the budget (mpso-bench `--ompl-plan-share`, default 0.9), then "
+          "OMPL's PathSimplifier steps (shortcutPath, smoothBSpline, reduceVertices, collapseCloseVertices, as "
+          "in `PathSimplifier::simplify`) in what is left of the budget. Every step's result is snapped to the "
+          "lattice and re-checked with the exact segment rule; a step that fails it (a shortcut that clips a "
+          "corner once rounded) or ends after the deadline is undone. *Outcome*, over the solved worlds: the "
+          "simplifier converged (OMPL's own stop) / was stopped by the deadline / had no time left after solve() "
+          "(in brackets: runs whose path no step shortened, or whose every shortening step was undone). "
+          "*Undone*: steps undone by the exact rule (runs with at least one).\n",
+          "| family | budget ms | planner | raw: solved, mean (worst) | simplified: solved, mean (worst) | outcome | undone (runs) | wall ms median raw / simplified |",
+          "|---|---|---|---|---|---|---|---|"]
+    for g in groups:
+        if g.startswith("sealed") or g.startswith("scaling"):
+            continue
+        for b in budgets:
+            for p in OMPL_RAW:
+                raw, simp = rb.get((g, b, p), []), rb.get((g, b, p + SIMPLIFY), [])
+                if not raw and not simp:
+                    continue
+                cells = []
+                for rows in (raw, simp):
+                    s = summarise(rows) if rows else None
+                    cells.append("%d/%d, %s (%s)" % (s["success"], s["n"], fmt(s["mean"]), fmt(s["worst"])) if s else "–")
+                ok = [r for r in simp if r["valid"] == "1"]
+                ends = [r["stop"].split("-unchanged")[0] for r in ok]
+                outcome = "%d / %d / %d (%d)" % (tuple(sum(1 for e in ends if e == k) for k in ("converged", "deadline", "no-time"))
+                                                 + (sum(1 for r in ok if r["stop"].endswith("-unchanged")),))
+                undone = sum(int(float(r["iterations"])) for r in simp)
+                undone_runs = sum(1 for r in simp if float(r["iterations"]) > 0)
+                times = " / ".join(fmt_ms(statistics.median([num(r, "time_ms") for r in rows])) if rows else "–" for rows in (raw, simp))
+                md.append("| %s | %g | %s | %s | %s | %s | %d (%d) | %s |" % (g, b, p, cells[0], cells[1], outcome if simp else "–",
+                                                                            undone, undone_runs, times))
+    md.append("")
+    return md
+
+
+def equal_time_vs_best(runs, groups, budgets):
+    """Tuned MPSO against every simplified OMPL planner (the reference) and every raw one, per budget.
+    Returns ({(group, budget, kind): met}, markdown lines); met = MPSO's mean length / Theta* is below the
+    mean of every planner of that kind that solved a world within the budget."""
+    eq = defaultdict(list)
+    for r in runs:
+        if float(r["budget_ms"]) > 0:
+            eq[(group_key(r), float(r["budget_ms"]), r["planner"])].append(r)
+    kinds = [("simplified", OMPL_SIMPLIFIED), ("raw", OMPL_RAW)]
+    kinds = [(k, ps) for k, ps in kinds if any(eq.get((g, b, p)) for g in groups for b in budgets for p in ps)]
+    met = {}
+    if not kinds:
+        return met, []
+    md = ["### Equal wall time: tuned MPSO against the best OMPL planner\n",
+          "Per family and budget: tuned MPSO's mean length / Theta*, the OMPL planner of each kind with the lowest "
+          "mean, whether MPSO's mean is below every such planner's mean (planners that solved nothing within the "
+          "budget do not count) and on how many worlds MPSO's path is shorter than every path of that kind "
+          "(a planner without a path counts as beaten; MPSO without a path loses). The simplified planners, "
+          "when they were run, are the reference for the bars below.\n",
+          "| family | budget ms | mpso-tuned | " + " | ".join(
+              "best %s OMPL | MPSO below all | MPSO shortest on" % k for k, _ in kinds) + " |",
+          "|---|---|---|" + "---|---|---|" * len(kinds)]
+    for g in groups:
+        if g.startswith("sealed") or g.startswith("scaling"):
+            continue
+        for b in budgets:
+            mrows = eq.get((g, b, "mpso-tuned"))
+            if not mrows:
+                continue
+            ms = summarise(mrows)
+            cells = ["%d/%d, %s" % (ms["success"], ms["n"], fmt(ms["mean"]))]
+            for kind, ps in kinds:
+                stats = [(p, summarise(eq[(g, b, p)])) for p in ps if eq.get((g, b, p))]
+                solved = [(p, st) for p, st in stats if st["mean"] is not None]
+                if not stats:
+                    cells += ["–", "–", "–"]
+                    continue
+                ok = ms["mean"] is not None and all(ms["mean"] < st["mean"] for _, st in solved)
+                met[(g, b, kind)] = ok
+                best = min(solved, key=lambda x: x[1]["mean"]) if solved else None
+                length = defaultdict(dict)
+                for p, _ in stats:
+                    for r in eq[(g, b, p)]:
+                        length[r["world"]][p] = num(r, "length") if r["valid"] == "1" else None
+                wins = 0
+                for r in mrows:
+                    if r["valid"] != "1":
+                        continue
+                    m = num(r, "length")
+                    if all(v is None or m < v for v in length.get(r["world"], {}).values()):
+                        wins += 1
+                cells.append("%s %d/%d, %s" % (best[0], best[1]["success"], best[1]["n"], fmt(best[1]["mean"])) if best else "none solved")
+                cells.append("yes" if ok else "**no**")
+                cells.append("%d/%d" % (wins, len(mrows)))
+            md.append("| %s | %g | %s |" % (g, b, " | ".join(cells)))
+    md.append("")
+    return met, md
+
+
+def bars(by, groups, anytime, mai, final, top_budget, vs_best):
     out = ["## The issue's bars\n"]
     # 1. tuned success and length at 25 and 64
     ok1 = True
@@ -439,14 +573,21 @@ def bars(by, groups, anytime, mai, final, top_budget):
     out.append("1. Tuned MPSO solves every urban and walls world at 25^3 and 64^3 with mean <= 1.02x and worst <= 1.10x "
                "Theta*: **%s**" % ("met" if ok1 else "not met"))
     out += lines
-    # 2. equal time vs OMPL
-    if anytime:
-        rows = [r for r in anytime if r["planner"] == "mpso-tuned" and float(r["ompl_best"]) > 0]
-        reached = [float(r["mpso_time_to_ompl_best_ms"]) for r in rows]
-        fast = sum(1 for t in reached if 0 <= t <= top_budget / 10)
+    # 2. equal time vs OMPL: the simplified planners are the reference when they were run
+    if anytime or vs_best:
+        kind = "simplified" if any(k == "simplified" for _, _, k in vs_best) else "raw"
         out.append("2. At equal wall time shorter than every OMPL planner, and OMPL's best %g ms length reached >= 10x "
-                   "sooner: MPSO tuned reached it within %g ms on **%d of %d** worlds with an OMPL path (see the "
-                   "equal-time tables for the per-budget comparison)." % (top_budget, top_budget / 10, fast, len(rows)))
+                   "sooner (reference: the %s OMPL planners%s):" % (
+                       top_budget, kind, ", PathSimplifier inside the same budget" if kind == "simplified" else ""))
+        for b in sorted({b for _, b, k in vs_best if k == kind}):
+            cells = [(g, vs_best[(g, b, kind)]) for g in groups if (g, b, kind) in vs_best]
+            out.append("  - %g ms, MPSO's mean below every %s planner's: met in %s; not met in %s" % (
+                b, kind, ", ".join(g for g, ok in cells if ok) or "none",
+                ", ".join(g for g, ok in cells if not ok) or "none"))
+        for label, best_col, time_col in (anytime_refs(anytime) if anytime else []):
+            n, _, fast = time_to_ompl([r for r in anytime if r["planner"] == "mpso-tuned"], best_col, time_col, top_budget)
+            out.append("  - %s length of the %g ms budget reached by tuned MPSO within %g ms: **%d of %d** worlds" % (
+                label, top_budget, top_budget / 10, fast, n))
     # 3. Moving AI
     if mai:
         rows = [r for r in mai if r["planner"] == "mpso-tuned" and num(r, "optimum") <= 100]

@@ -43,6 +43,12 @@ namespace {
 
 // --- configuration -----------------------------------------------------------
 
+#if MPSO_BENCH_HAVE_OMPL
+constexpr double kPlanShare = mb::kOmplPlanShare;
+#else
+constexpr double kPlanShare = 0.0;  // no OMPL peers
+#endif
+
 struct Config {
   std::string out = "bench/results";
   std::string movingai_dir = MPSO_MOVINGAI_DIR;
@@ -63,6 +69,7 @@ struct Config {
   int scaling = 2;
   int repeats = 3;
   std::vector<double> budgets_ms{1.0, 10.0, 100.0};
+  double ompl_plan_share = kPlanShare;  // simplified OMPL variants: share of the budget for solve()
   // The guide fallback's wave sweeps the whole extent once per layer: on the 89 M
   // cells of Moving AI A1 one plan takes minutes, so scratch is lent only up to here.
   double guide_max_cells = 16777216.0;
@@ -85,7 +92,10 @@ void usage() {
                "                  [--first SEED] [--walls-max-edge E] [--sealed-max-edge E]\n"
                "                  [--movingai-stride K] [--movingai-limit N] [--movingai-max-optimal L] [--movingai-dir DIR]\n"
                "                  [--scaling N] [--scaling-sizes 25,...,256] [--budgets 1,10,100] [--no-ompl]\n"
-               "                  [--guide-max-cells C] [--no-progress]\n");
+               "                  [--ompl-plan-share F] [--guide-max-cells C] [--no-progress]\n"
+               "OMPL planners run raw and simplified (\"+simplify\": solve() for F of each budget, default %.2f,\n"
+               "then OMPL's PathSimplifier for the rest of the same budget).\n",
+               kPlanShare);
 }
 
 // --- output ------------------------------------------------------------------
@@ -441,34 +451,46 @@ void run_world(const World& w, const mb::BitGrid& bg, const G& cg, const Config&
   }
   if (plan.plain)
     run_mpso<G, kPlain.particles, kPlain.waypoints>(w, cg, "pso-plain", kPlain, seed, cfg.repeats, refs, edge, false);
-  double ompl_best = 0.0;
-  std::string ompl_best_name = "none";
+  // Best OMPL length at the largest budget: the simplified variants are the
+  // reference for the equal-time comparison, the raw ones are kept beside them.
+  double ompl_best = 0.0, ompl_raw_best = 0.0;
+  std::string ompl_best_name = "none", ompl_raw_best_name = "none";
 #if MPSO_BENCH_HAVE_OMPL
   if (plan.ompl && cfg.ompl) {
     for (const mb::OmplPlanner p : mb::kOmplPlanners) {
-      for (const double b : cfg.budgets_ms) {
-        const mb::OmplResult o = mb::run_ompl(bg, w.start, w.goal, p, b / 1000.0);
-        Row r;
-        r.family = w.family;
-        r.world = w.name;
-        r.edge = edge;
-        r.planner = mb::ompl_planner_name(p);
-        r.budget_ms = b;
-        r.returned = o.exact;
-        double len = 0.0;
-        r.valid = o.exact && verify(cg, o.path, w.start, w.goal, len);
-        r.length = r.valid ? len : 0.0;
-        r.theta = refs.theta;
-        r.astar = refs.astar;
-        r.optimum = w.listed_optimum;
-        r.evals = o.collision_checks;
-        r.time_ms = o.solve_ms;
-        r.cpu_ms = o.solve_cpu_ms;
-        r.mem_kind = "rss";
-        emit(r);
-        if (b == cfg.budgets_ms.back() && r.valid && (ompl_best == 0.0 || r.length < ompl_best)) {
-          ompl_best = r.length;
-          ompl_best_name = r.planner;
+      for (const bool simplify : {false, true}) {
+        for (const double b : cfg.budgets_ms) {
+          const mb::OmplResult o = mb::run_ompl(bg, w.start, w.goal, p, b / 1000.0, simplify, cfg.ompl_plan_share);
+          Row r;
+          r.family = w.family;
+          r.world = w.name;
+          r.edge = edge;
+          r.planner = mb::ompl_planner_name(p, simplify);
+          r.budget_ms = b;
+          r.returned = o.exact;
+          double len = 0.0;
+          r.valid = o.exact && verify(cg, o.path, w.start, w.goal, len);
+          r.length = r.valid ? len : 0.0;
+          r.theta = refs.theta;
+          r.astar = refs.astar;
+          r.optimum = w.listed_optimum;
+          r.evals = o.collision_checks;
+          r.time_ms = o.solve_ms;
+          r.cpu_ms = o.solve_cpu_ms;
+          r.mem_kind = "rss";
+          if (simplify) {
+            // stop: what the simplifier did; iterations: its calls undone because
+            // their result failed the exact segment rule.
+            r.stop = o.outcome;
+            r.iterations = o.rejected_steps;
+          }
+          emit(r);
+          double& best = simplify ? ompl_best : ompl_raw_best;
+          std::string& best_name = simplify ? ompl_best_name : ompl_raw_best_name;
+          if (b == cfg.budgets_ms.back() && r.valid && (best == 0.0 || r.length < best)) {
+            best = r.length;
+            best_name = r.planner;
+          }
         }
       }
     }
@@ -476,7 +498,7 @@ void run_world(const World& w, const mb::BitGrid& bg, const G& cg, const Config&
 #endif
   if (plan.mpso && plan.anytime) {
     // MPSO at the same wall-time budgets (from the traced run), and the time it
-    // needs to reach the best OMPL length of the largest budget.
+    // needs to reach the best simplified (and the best raw) OMPL length of the largest budget.
     for (int k = 0; k < 2; ++k) {
       const MpsoTrace& t = k == 0 ? tuned : paper;
       for (const double b : cfg.budgets_ms) {
@@ -497,7 +519,8 @@ void run_world(const World& w, const mb::BitGrid& bg, const G& cg, const Config&
       }
       g_anytime.row(w.family, w.name, edge, k == 0 ? "mpso-tuned" : "mpso-paper", ompl_best, ompl_best_name,
                     t.points.empty() ? 0.0 : t.points.back().second, t.points.empty() ? -1.0 : t.points.back().first,
-                    ompl_best > 0.0 ? t.time_to(ompl_best * (1.0 + 1e-9)) : -1.0);
+                    ompl_best > 0.0 ? t.time_to(ompl_best * (1.0 + 1e-9)) : -1.0, ompl_raw_best, ompl_raw_best_name,
+                    ompl_raw_best > 0.0 ? t.time_to(ompl_raw_best * (1.0 + 1e-9)) : -1.0);
     }
   }
   if (plan.memory) {
@@ -518,7 +541,10 @@ void run_world(const World& w, const mb::BitGrid& bg, const G& cg, const Config&
 #if MPSO_BENCH_HAVE_OMPL
     if (cfg.ompl)
       for (const mb::OmplPlanner p : mb::kOmplPlanners)
-        measure(mb::ompl_planner_name(p), [&] { (void)mb::run_ompl(bg, w.start, w.goal, p, cfg.budgets_ms.back() / 1000.0); }, 0);
+        for (const bool simplify : {false, true})
+          measure(mb::ompl_planner_name(p, simplify), [&] {
+            (void)mb::run_ompl(bg, w.start, w.goal, p, cfg.budgets_ms.back() / 1000.0, simplify, cfg.ompl_plan_share);
+          }, 0);
 #endif
   }
 }
@@ -637,6 +663,7 @@ int main(int argc, char** argv) {
       cfg.budgets_ms.clear();
       for (int v : parse_ints(next())) cfg.budgets_ms.push_back(v);
     } else if (a == "--guide-max-cells") cfg.guide_max_cells = std::atof(next().c_str());
+    else if (a == "--ompl-plan-share") cfg.ompl_plan_share = std::min(1.0, std::max(0.0, std::atof(next().c_str())));
     else if (a == "--no-ompl") cfg.ompl = false;
     else if (a == "--no-progress") cfg.progress = false;
     else {
@@ -656,7 +683,8 @@ int main(int argc, char** argv) {
               "family,world,edge,planner,budget_ms,returned,valid,length,theta,astar,optimum,evals,time_ms,mem_bytes,"
               "mem_kind,iterations,stop,cpu_ms");
   g_anytime.open(cfg.out + "/anytime.csv",
-                 "family,world,edge,planner,ompl_best,ompl_best_planner,mpso_final,mpso_final_ms,mpso_time_to_ompl_best_ms");
+                 "family,world,edge,planner,ompl_best,ompl_best_planner,mpso_final,mpso_final_ms,mpso_time_to_ompl_best_ms,"
+                 "ompl_raw_best,ompl_raw_best_planner,mpso_time_to_ompl_raw_best_ms");
   g_memory.open(cfg.out + "/memory.csv", "family,edge,planner,rss_growth_bytes,static_bytes");
 
   // The work list, so the progress bar knows its length.

@@ -1,5 +1,6 @@
 #include "ompl_runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -13,6 +14,7 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
@@ -28,12 +30,12 @@ namespace og = ompl::geometric;
 
 namespace mpso_bench {
 
-const char* ompl_planner_name(OmplPlanner p) {
+const char* ompl_planner_name(OmplPlanner p, bool simplified) {
   switch (p) {
-    case OmplPlanner::kRrtConnect: return "ompl-rrtconnect";
-    case OmplPlanner::kRrtStar: return "ompl-rrtstar";
-    case OmplPlanner::kInformedRrtStar: return "ompl-informedrrtstar";
-    case OmplPlanner::kBitStar: return "ompl-bitstar";
+    case OmplPlanner::kRrtConnect: return simplified ? "ompl-rrtconnect+simplify" : "ompl-rrtconnect";
+    case OmplPlanner::kRrtStar: return simplified ? "ompl-rrtstar+simplify" : "ompl-rrtstar";
+    case OmplPlanner::kInformedRrtStar: return simplified ? "ompl-informedrrtstar+simplify" : "ompl-informedrrtstar";
+    case OmplPlanner::kBitStar: return simplified ? "ompl-bitstar+simplify" : "ompl-bitstar";
   }
   return "ompl-?";
 }
@@ -91,10 +93,138 @@ class Motion : public ob::MotionValidator {
   std::uint64_t& checks_;
 };
 
+using Clock = std::chrono::steady_clock;
+
+double cpu_now_ms() {
+  timespec c{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c);
+  return static_cast<double>(c.tv_sec) * 1e3 + static_cast<double>(c.tv_nsec) * 1e-6;
+}
+
+std::vector<mpso::Vec3> rounded_points(const og::PathGeometric& p) {
+  std::vector<mpso::Vec3> v;
+  for (std::size_t i = 0; i < p.getStateCount(); ++i) v.push_back(rounded(p.getState(static_cast<unsigned int>(i))));
+  return v;
+}
+
+double polyline_length(const std::vector<mpso::Vec3>& pts) {
+  double len = 0.0;
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    const mpso::Vec3 d = pts[i] - pts[i - 1];
+    const double dx = static_cast<double>(d.x()), dy = static_cast<double>(d.y()), dz = static_cast<double>(d.z());
+    len += std::sqrt(dx * dx + dy * dy + dz * dz);
+  }
+  return len;
+}
+
+// Moves every state of `p` onto the 1/256 lattice, so the states the simplifier
+// works on are exactly the points the harness checks.
+void snap(og::PathGeometric& p) {
+  for (ob::State* s : p.getStates()) {
+    auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+    for (unsigned int a = 0; a < 3; ++a)
+      v->values[a] = static_cast<double>(mpso::snap_to_lattice(static_cast<float>(v->values[a])));
+  }
+}
+
+// The harness's rule on every segment of `p` (whose states are on the lattice).
+bool exact_free(const BitGrid& g, const og::PathGeometric& p, std::uint64_t& checks) {
+  for (std::size_t i = 1; i < p.getStateCount(); ++i) {
+    ++checks;
+    if (!mpso::segment_free(g, rounded(p.getState(static_cast<unsigned int>(i - 1))),
+                            rounded(p.getState(static_cast<unsigned int>(i)))))
+      return false;
+  }
+  return true;
+}
+
+// OMPL's PathSimplifier::simplify() loop (OMPL 1.5: up to five shortcutPath
+// passes, smoothBSpline(3, length / 100), reduceVertices, collapseCloseVertices,
+// up to five more reduceVertices; again while reduceVertices still removes
+// vertices), run one call at a time against a wall-clock deadline:
+// - each call sees at most kChunk attempts (OMPL's default is one per state),
+//   so a call is short and the deadline is overrun by at most one short call;
+// - collapseCloseVertices is skipped on paths of more than kCollapseMax states
+//   (it costs O(states^2) per attempt; reduceVertices does the same job);
+// - after each call the states are snapped to the lattice and the whole path is
+//   re-checked with the exact segment rule. OMPL validates a shortcut between
+//   two points interpolated on the path, but not the pieces of the old segments
+//   left between those points and their neighbours, and once rounded to the
+//   lattice such a piece can clip a corner the original segment only grazed;
+//   BSpline subdivision inserts unchecked midpoints the same way. A call whose
+//   result fails the check, or that ends after the deadline, is undone.
+// findBetterGoal is not run (the goal is one state) and neither is checkAndRepair
+// (the exact re-check replaces it).
+class BudgetedSimplifier {
+ public:
+  static constexpr unsigned int kChunk = 32;
+  static constexpr std::size_t kCollapseMax = 64;
+
+  BudgetedSimplifier(const ob::SpaceInformationPtr& si, const ob::ProblemDefinitionPtr& pdef, const BitGrid& g,
+                     OmplResult& r, Clock::time_point deadline)
+      : simplifier_(si, pdef->getGoal(), pdef->getOptimizationObjective()), grid_(g), r_(r), deadline_(deadline) {}
+
+  // Simplifies `path` in place; false iff the deadline stopped it before OMPL's own stop.
+  bool run(og::PathGeometric& path) {
+    bool try_more = true;
+    while (try_more && !out_of_time_) {
+      for (int k = 0; k < 5 && !out_of_time_; ++k)
+        if (!step(path, [&] { return simplifier_.shortcutPath(path, cap(path), cap(path)); })) break;
+      step(path, [&] {
+        simplifier_.smoothBSpline(path, 3, path.length() / 100.0);
+        return true;
+      });
+      try_more = step(path, [&] { return simplifier_.reduceVertices(path, cap(path), cap(path)); });
+      if (path.getStateCount() <= kCollapseMax)
+        step(path, [&] { return simplifier_.collapseCloseVertices(path, cap(path), cap(path)); });
+      for (int k = 0; k < 5 && try_more && !out_of_time_; ++k)
+        try_more = step(path, [&] { return simplifier_.reduceVertices(path, cap(path), cap(path)); });
+    }
+    return !out_of_time_;
+  }
+
+ private:
+  static unsigned int cap(const og::PathGeometric& p) {
+    return std::min(static_cast<unsigned int>(p.getStateCount()), kChunk);
+  }
+
+  // Runs one simplifier call; true iff it changed the path and the change was kept.
+  template <class F>
+  bool step(og::PathGeometric& path, F&& call) {
+    if (out_of_time_ || Clock::now() >= deadline_) {
+      out_of_time_ = true;
+      return false;
+    }
+    const og::PathGeometric before(path);
+    const bool changed = call();
+    if (Clock::now() > deadline_) {
+      path = before;
+      ++r_.late_steps;
+      out_of_time_ = true;
+      return false;
+    }
+    if (!changed) return false;
+    snap(path);
+    if (!exact_free(grid_, path, r_.collision_checks)) {
+      path = before;
+      ++r_.rejected_steps;
+      return false;
+    }
+    ++r_.kept_steps;
+    return true;
+  }
+
+  og::PathSimplifier simplifier_;
+  const BitGrid& grid_;
+  OmplResult& r_;
+  Clock::time_point deadline_;
+  bool out_of_time_ = false;
+};
+
 }  // namespace
 
 OmplResult run_ompl(const BitGrid& grid, const mpso::Cell& start, const mpso::Cell& goal, OmplPlanner which,
-                    double budget_s) {
+                    double budget_s, bool simplify, double plan_share) {
   OmplResult r;
   auto space = std::make_shared<ob::RealVectorStateSpace>(3);
   ob::RealVectorBounds bounds(3);
@@ -122,24 +252,37 @@ OmplResult run_ompl(const BitGrid& grid, const mpso::Cell& start, const mpso::Ce
   }
   planner->setProblemDefinition(pdef);
   planner->setup();
-  timespec c0{}, c1{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
-  const auto t0 = std::chrono::steady_clock::now();
-  const ob::PlannerStatus st = planner->solve(ob::timedPlannerTerminationCondition(budget_s));
-  r.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
-  r.solve_cpu_ms = static_cast<double>(c1.tv_sec - c0.tv_sec) * 1e3 + static_cast<double>(c1.tv_nsec - c0.tv_nsec) * 1e-6;
+  // Budget: the raw variant gives solve() the whole budget. The simplified one
+  // gives solve() plan_share of it and the simplifier whatever is left of the
+  // budget when solve() returns, measured from the same start: plan and
+  // simplification together stay within the budget (up to solve()'s own overrun
+  // of its termination condition, as in the raw variant, and one short
+  // simplifier call that is undone).
+  const double cpu0 = cpu_now_ms();
+  const auto t0 = Clock::now();
+  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget_s));
+  const ob::PlannerStatus st =
+      planner->solve(ob::timedPlannerTerminationCondition(simplify ? budget_s * plan_share : budget_s));
+  r.plan_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   r.exact = st == ob::PlannerStatus::EXACT_SOLUTION;
-  if (r.exact) {
-    const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
-    for (std::size_t i = 0; i < path->getStateCount(); ++i)
-      r.path.push_back(rounded(path->getState(static_cast<unsigned int>(i))));
-    for (std::size_t i = 1; i < r.path.size(); ++i) {
-      const mpso::Vec3 d = r.path[i] - r.path[i - 1];
-      const double dx = static_cast<double>(d.x()), dy = static_cast<double>(d.y()), dz = static_cast<double>(d.z());
-      r.length += std::sqrt(dx * dx + dy * dy + dz * dz);
-    }
+  if (!r.exact) {
+    r.outcome = "no-path";
+  } else if (!simplify) {
+    r.path = rounded_points(*pdef->getSolutionPath()->as<og::PathGeometric>());
+  } else {
+    og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
+    snap(path);  // exactly the raw path the harness would check
+    r.raw_length = polyline_length(rounded_points(path));
+    if (Clock::now() >= deadline)
+      r.outcome = "no-time";
+    else
+      r.outcome = BudgetedSimplifier(si, pdef, grid, r, deadline).run(path) ? "converged" : "deadline";
+    r.path = rounded_points(path);
+    if (!(polyline_length(r.path) < r.raw_length)) r.outcome += "-unchanged";
   }
+  r.solve_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  r.solve_cpu_ms = cpu_now_ms() - cpu0;
+  r.length = polyline_length(r.path);
   return r;
 }
 
