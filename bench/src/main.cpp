@@ -70,9 +70,9 @@ struct Config {
   int repeats = 3;
   std::vector<double> budgets_ms{1.0, 10.0, 100.0};
   double ompl_plan_share = kPlanShare;  // simplified OMPL variants: share of the budget for solve()
-  // The guide fallback's wave sweeps the whole extent once per layer: on the 89 M
-  // cells of Moving AI A1 one plan takes minutes, so scratch is lent only up to here.
-  double guide_max_cells = 16777216.0;
+  // Scratch is lent on grids up to this many cells (0: every grid, the default,
+  // as mpso-plan does).
+  double guide_max_cells = 0.0;
   std::string families = "paper,urban,walls,sealed,movingai,scaling";
   bool has(const std::string& f) const { return ("," + families + ",").find("," + f + ",") != std::string::npos; }
 };
@@ -337,29 +337,32 @@ const char* stop_name(mpso::StopReason s) {
   return "other";
 }
 
-template <class G>
-std::size_t exact_grid_bytes(const G& g) {
-  const mpso::Cell e = g.extent();
-  return (static_cast<std::size_t>(e.x) * static_cast<std::size_t>(e.y) * static_cast<std::size_t>(e.z) + 7U) / 8U;
-}
-
-// Whether a preset gets the guide scratch (three bit planes of the grid's
-// size) on this grid: only when it uses it, and only up to --guide-max-cells.
+// Whether a preset gets the guide scratch on this grid: only when it uses
+// it, and only up to --guide-max-cells when that is set.
 template <class G>
 bool lends_scratch(const G& cg, const mpso::Params& params) {
   const mpso::Cell e = cg.extent();
-  return params.guide_after != 0U &&
-         static_cast<double>(e.x) * static_cast<double>(e.y) * static_cast<double>(e.z) <= g_guide_max_cells;
+  const double cells = static_cast<double>(e.x) * static_cast<double>(e.y) * static_cast<double>(e.z);
+  return (params.guide_first || params.guide_after != 0U) && (g_guide_max_cells <= 0.0 || cells <= g_guide_max_cells);
 }
 
-// The core's whole footprint: the planner, an exact-fit grid and, when lent, the scratch planes.
+// The core's whole footprint for an exact-fit capacity: the planner, the grid
+// bits (rows of 32-bit words) and, when lent, the guide scratch (two planes
+// of the grid's layout plus two bits per row word).
 template <class P, class G>
 std::size_t static_footprint(const G& cg, bool lend) {
-  return sizeof(P) + exact_grid_bytes(cg) * (lend ? 4U : 1U);
+  const mpso::Cell e = cg.extent();
+  const std::size_t words = static_cast<std::size_t>(e.y) * static_cast<std::size_t>(e.z) *
+                            ((static_cast<std::size_t>(e.x) + 31U) / 32U);
+  const std::size_t plane = 4U * words;
+  const std::size_t scratch = 2U * plane + 2U * 4U * ((words + 31U) / 32U);
+  return sizeof(P) + plane + (lend ? scratch : 0U);
 }
 
-// The presets, and exact-fit planner capacities for them.
+// The presets, and exact-fit planner capacities for them; the tuned preset's
+// waypoint capacity is the room its guide routes may take (as in mpso-plan).
 constexpr mpso::Params kTuned = mpso::tuned_preset();
+constexpr int kTunedWaypointCapacity = 64;
 constexpr mpso::Params kPaper = mpso::paper_preset();
 constexpr mpso::Params kPlain = mpso::plain_pso_preset();
 
@@ -444,7 +447,7 @@ void run_world(const World& w, const mb::BitGrid& bg, const G& cg, const Config&
   if (plan.refs) refs = run_grid_refs(w, bg, cg, cfg.repeats, edge);
   MpsoTrace tuned, paper;
   if (plan.mpso) {
-    tuned = run_mpso<G, kTuned.particles, kTuned.waypoints>(w, cg, "mpso-tuned", kTuned, seed, cfg.repeats, refs, edge,
+    tuned = run_mpso<G, kTuned.particles, kTunedWaypointCapacity>(w, cg, "mpso-tuned", kTuned, seed, cfg.repeats, refs, edge,
                                                            plan.anytime);
     paper = run_mpso<G, kPaper.particles, kPaper.waypoints>(w, cg, "mpso-paper", kPaper, seed, cfg.repeats, refs, edge,
                                                            plan.anytime);
@@ -532,7 +535,7 @@ void run_world(const World& w, const mb::BitGrid& bg, const G& cg, const Config&
     };
     measure("astar", [&] { (void)mb::astar(bg, w.start, w.goal); }, 0);
     measure("thetastar", [&] { (void)mb::theta_star(bg, w.start, w.goal); }, 0);
-    using PT = mpso::Planner<G, kTuned.particles, kTuned.waypoints>;
+    using PT = mpso::Planner<G, kTuned.particles, kTunedWaypointCapacity>;
     const bool lend = lends_scratch(cg, kTuned);
     measure("mpso-tuned", [&] {
       static PT p;

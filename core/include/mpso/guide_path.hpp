@@ -18,11 +18,20 @@
 // an unlabelled cell (older cells with the same label, three layers back,
 // have no unlabelled neighbours left), so no frontier plane is needed.
 //
-// Memory: the caller's GuideScratch, two bit planes of the grid's capacity.
-// Work: begin() clears both planes; each grow() (one layer, one unit of
-// work) visits every row word of the labelled cells' bounding box grown by
-// one cell: about 30 word operations per row word for a face wave, 120 for a
-// 26-move wave. A wave needs as many layers as the start's distance.
+// Only words near the last layer are computed: a bit per row word marks the
+// words the last layer labelled cells in ("active"); a layer marks their
+// neighbouring words (same row +-1 word, the rows around) as candidates and
+// computes each candidate once. So a layer costs in proportion to the words
+// its cells touch, not to the grid: a wave over a Moving AI map of 89 M cells
+// visits each of its 2.8 M words a few times.
+//
+// Memory: the caller's GuideScratch, two bit planes of the grid's capacity
+// plus two bits per row word (1/16 of a plane). Work: begin() clears them;
+// each grow() (one layer, one unit of work) computes at most 27 candidate
+// words per active word (7 for a face wave), each from the label and
+// occupancy words of the 3x3 rows around it, and scans the bit range the
+// active and candidate words span. A wave needs as many layers as the
+// start's distance from the goal.
 #pragma once
 
 #include <cstddef>
@@ -39,11 +48,17 @@
 namespace mpso {
 
 // Label bit planes in the grid's layout: label = low + 2 high; 0 = not
-// reached, 1..3 = (distance mod 3) + 1.
+// reached, 1..3 = (distance mod 3) + 1. Then one bit per row word of the
+// plane: `active` (the last layer labelled a cell in it) and `candidate`
+// (the next layer computes it).
 template <class Grid>
 struct GuideScratch {
+  using Word = typename Grid::Plane::Word;
+  static constexpr std::size_t kMarkWords = (Grid::Plane::kWordCount + 31U) / 32U;
   typename Grid::Plane low{};
   typename Grid::Plane high{};
+  Word active[kMarkWords]{};
+  Word candidate[kMarkWords]{};
 };
 
 enum class GuideMoves : std::uint8_t { kFaces, kAll };
@@ -64,9 +79,16 @@ class GuideWave {
     extent_ = grid.extent();
     s_->low.clear();
     s_->high.clear();
-    set_label(Plane::bit_index(goal.x, goal.y, goal.z), 1);
-    lo_ = Cell{goal.x / Plane::kWordBits, goal.y, goal.z};  // x as a word index
-    hi_ = lo_;
+    for (std::size_t i = 0; i < kMarkWords; ++i) {
+      s_->active[i] = 0U;
+      s_->candidate[i] = 0U;
+    }
+    const std::size_t g = Plane::bit_index(goal.x, goal.y, goal.z);
+    set_label(g, 1);
+    active_lo_ = active_hi_ = g / Plane::kWordBits / 32U;
+    last_word_ = (extent_.x - 1) / Plane::kWordBits;
+    last_mask_ = Plane::row_mask(last_word_, extent_.x);
+    mark(s_->active, g / Plane::kWordBits);
     layer_ = 0;
     done_ = false;
     reached_start_ = false;
@@ -78,25 +100,41 @@ class GuideWave {
     if (done_) return false;
     const unsigned from = layer_ % 3U + 1U;
     const unsigned to = (layer_ + 1U) % 3U + 1U;
-    const int last_word = (extent_.x - 1) / Plane::kWordBits;
-    const Cell lo{lo_.x > 0 ? lo_.x - 1 : 0, lo_.y > 0 ? lo_.y - 1 : 0, lo_.z > 0 ? lo_.z - 1 : 0};
-    const Cell hi{hi_.x < last_word ? hi_.x + 1 : last_word, hi_.y + 1 < extent_.y ? hi_.y + 1 : hi_.y,
-                  hi_.z + 1 < extent_.z ? hi_.z + 1 : hi_.z};
+    // Candidates: the words next to an active one. The active marks are
+    // cleared on the way and set again below for the words this layer labels.
+    std::size_t lo = kMarkWords, hi = 0;
+    for (std::size_t m = active_lo_; m <= active_hi_ && m < kMarkWords; ++m) {
+      Word bits = s_->active[m];
+      s_->active[m] = 0U;
+      while (bits != 0U) {
+        const std::size_t i = m * 32U + lowest_bit(bits);
+        bits &= bits - 1U;
+        mark_around(i, lo, hi);
+      }
+    }
     bool grew = false;
-    // Labels written in this pass carry `to`, never `from`, so a row updated
+    active_lo_ = kMarkWords;
+    active_hi_ = 0;
+    // Labels written in this pass carry `to`, never `from`, so a word updated
     // before its neighbours does not change what they read as the last layer.
-    for (int z = lo.z; z <= hi.z; ++z) {
-      for (int y = lo.y; y <= hi.y; ++y) {
-        for (int w = lo.x; w <= hi.x; ++w) {
-          const Word fresh = (moves_ == GuideMoves::kFaces ? face_layer(w, y, z, from) : box_layer(w, y, z, from)) &
-                             ~reached(w, y, z);
-          if (fresh == 0U) continue;
-          const std::size_t i = Plane::row_word(y, z) + static_cast<std::size_t>(w);
-          if ((to & 1U) != 0U) s_->low.word(i) |= fresh;
-          if ((to & 2U) != 0U) s_->high.word(i) |= fresh;
-          note(Cell{w, y, z});
-          grew = true;
-        }
+    for (std::size_t m = lo; m <= hi && m < kMarkWords; ++m) {
+      Word bits = s_->candidate[m];
+      s_->candidate[m] = 0U;
+      while (bits != 0U) {
+        const std::size_t i = m * 32U + lowest_bit(bits);
+        bits &= bits - 1U;
+        const int w = static_cast<int>(i % kWords);
+        const int y = static_cast<int>((i / kWords) % static_cast<std::size_t>(Grid::kCapacityY));
+        const int z = static_cast<int>(i / (static_cast<std::size_t>(kWords) * Grid::kCapacityY));
+        const Word fresh = (moves_ == GuideMoves::kFaces ? face_layer(w, y, z, from) : box_layer(w, y, z, from)) &
+                           ~reached(i);
+        if (fresh == 0U) continue;
+        if ((to & 1U) != 0U) s_->low.word(i) |= fresh;
+        if ((to & 2U) != 0U) s_->high.word(i) |= fresh;
+        mark(s_->active, i);
+        if (m < active_lo_) active_lo_ = m;
+        if (m > active_hi_) active_hi_ = m;
+        grew = true;
       }
     }
     ++layer_;
@@ -135,25 +173,40 @@ class GuideWave {
  private:
   // --- one row word of a layer ---------------------------------------------
 
-  // Word w of row (y, z) of the cells labelled `l`; 0 outside the extent.
-  Word labelled(int w, int y, int z, unsigned l) const {
-    if (!in_rows(w, y, z)) return 0U;
-    const std::size_t i = Plane::row_word(y, z) + static_cast<std::size_t>(w);
-    const Word lo = s_->low.word(i), hi = s_->high.word(i);
-    return ((l & 1U) != 0U ? lo : ~lo) & ((l & 2U) != 0U ? hi : ~hi) & Plane::row_mask(w, extent_.x);
+  // The label and occupancy words of the rows around word w of row (y, z):
+  // [dz + 1][dy + 1][dw + 1] for word w + dw of row (y + dy, z + dz); 0
+  // outside the extent (labels are only ever set on free cells inside it,
+  // so only occupancy needs the last word's mask). A face wave reads the
+  // centre row and its four face rows only.
+  struct Around {
+    Word free[3][3][3];
+    Word last[3][3][3];  // labelled by the last layer (or three, six... back)
+  };
+  void load_around(int w, int y, int z, unsigned from, bool faces_only, Around& a) const {
+    const bool row_ok[2][3] = {{y > 0, true, y + 1 < extent_.y}, {z > 0, true, z + 1 < extent_.z}};
+    const bool word_ok[3] = {kWords > 1 && w > 0, true, kWords > 1 && w + 1 < kWords};
+    const Word lx = (from & 1U) != 0U ? Word{0} : ~Word{0};
+    const Word hx = (from & 2U) != 0U ? Word{0} : ~Word{0};
+    for (int dz = 0; dz < 3; ++dz) {
+      for (int dy = 0; dy < 3; ++dy) {
+        const bool wanted = !faces_only || dy == 1 || dz == 1;
+        const bool inside = wanted && row_ok[0][dy] && row_ok[1][dz];
+        const std::size_t base = inside ? Plane::row_word(y + dy - 1, z + dz - 1) + static_cast<std::size_t>(w) : 0U;
+        for (int k = 0; k < 3; ++k) {
+          if (!inside || !word_ok[k] || (faces_only && k != 1 && (dy != 1 || dz != 1))) {
+            a.free[dz][dy][k] = 0U;
+            a.last[dz][dy][k] = 0U;
+            continue;
+          }
+          const std::size_t i = base + static_cast<std::size_t>(k) - 1U;
+          const Word mask = w + k - 1 == last_word_ ? last_mask_ : ~Word{0};
+          a.free[dz][dy][k] = ~grid_->plane().word(i) & mask;
+          a.last[dz][dy][k] = (s_->low.word(i) ^ lx) & (s_->high.word(i) ^ hx);
+        }
+      }
+    }
   }
-  Word reached(int w, int y, int z) const {
-    const std::size_t i = Plane::row_word(y, z) + static_cast<std::size_t>(w);
-    return s_->low.word(i) | s_->high.word(i);
-  }
-  // Free cells of the extent; 0 outside it.
-  Word free_word(int w, int y, int z) const {
-    if (!in_rows(w, y, z)) return 0U;
-    return ~grid_->plane().word(Plane::row_word(y, z) + static_cast<std::size_t>(w)) & Plane::row_mask(w, extent_.x);
-  }
-  bool in_rows(int w, int y, int z) const {
-    return w >= 0 && w < kWords && y >= 0 && y < extent_.y && z >= 0 && z < extent_.z;
-  }
+  Word reached(std::size_t i) const { return s_->low.word(i) | s_->high.word(i); }
   // Bit x of the result is bit x - 1 (up) or x + 1 (down) of the row whose
   // words w - 1, w, w + 1 are v[0], v[1], v[2]: a move of +1 or -1 along x.
   static Word up(const Word v[3]) { return (v[1] << 1U) | (v[0] >> kTop); }
@@ -161,10 +214,11 @@ class GuideWave {
 
   // Face moves: free cells next to a labelled cell along x, y or z.
   Word face_layer(int w, int y, int z, unsigned from) const {
-    const Word f[3] = {labelled(w - 1, y, z, from), labelled(w, y, z, from), labelled(w + 1, y, z, from)};
-    const Word near = up(f) | down(f) | labelled(w, y - 1, z, from) | labelled(w, y + 1, z, from) |
-                      labelled(w, y, z - 1, from) | labelled(w, y, z + 1, from);
-    return near & free_word(w, y, z);
+    Around a;
+    load_around(w, y, z, from, true, a);
+    const Word* f = a.last[1][1];
+    const Word near = up(f) | down(f) | a.last[1][0][1] | a.last[1][2][1] | a.last[0][1][1] | a.last[2][1][1];
+    return near & a.free[1][1][1];
   }
 
   // All 26 moves with a free bounding box. For a move (dx, dy, dz) into row
@@ -173,23 +227,17 @@ class GuideWave {
   // the move lands on bit x exactly when A holds x and x - dx and s is
   // labelled at x - dx. Over the three dx at once: A & spread_x(F_s & A).
   Word box_layer(int w, int y, int z, unsigned from) const {
-    Word fr[3][3][3];  // [dz + 1][dy + 1][w offset + 1] for row (y + dy, z + dz)
-    Word lab[3][3][3];
-    for (int dz = 0; dz < 3; ++dz)
-      for (int dy = 0; dy < 3; ++dy)
-        for (int k = 0; k < 3; ++k) {
-          fr[dz][dy][k] = free_word(w + k - 1, y + dy - 1, z + dz - 1);
-          lab[dz][dy][k] = labelled(w + k - 1, y + dy - 1, z + dz - 1, from);
-        }
+    Around a;
+    load_around(w, y, z, from, false, a);
     Word out = 0U;
     for (int sz = 0; sz < 3; ++sz) {    // source row offset -dz + 1
       for (int sy = 0; sy < 3; ++sy) {  // source row offset -dy + 1
         Word g[3];
         Word a_here = 0U;
         for (int k = 0; k < 3; ++k) {
-          const Word a = fr[1][1][k] & fr[1][sy][k] & fr[sz][1][k] & fr[sz][sy][k];
-          g[k] = lab[sz][sy][k] & a;
-          if (k == 1) a_here = a;
+          const Word all_free = a.free[1][1][k] & a.free[1][sy][k] & a.free[sz][1][k] & a.free[sz][sy][k];
+          g[k] = a.last[sz][sy][k] & all_free;
+          if (k == 1) a_here = all_free;
         }
         out |= a_here & (g[1] | up(g) | down(g));
       }
@@ -197,13 +245,49 @@ class GuideWave {
     return out;
   }
 
-  void note(const Cell& c) {  // c.x is a word index
-    if (c.x < lo_.x) lo_.x = c.x;
-    if (c.x > hi_.x) hi_.x = c.x;
-    if (c.y < lo_.y) lo_.y = c.y;
-    if (c.y > hi_.y) hi_.y = c.y;
-    if (c.z < lo_.z) lo_.z = c.z;
-    if (c.z > hi_.z) hi_.z = c.z;
+  // --- active and candidate words ------------------------------------------
+
+  static constexpr std::size_t kMarkWords = GuideScratch<Grid>::kMarkWords;
+  static void mark(Word* marks, std::size_t i) { marks[i / 32U] |= Word{1} << (i % 32U); }
+
+  // Marks the words a move from word i can label: +-1 word in the same row
+  // and, in the rows around it (y, z +-1; a face wave only the four face
+  // rows), the same word and (26 moves) +-1 word. `lo`, `hi` span the marks.
+  void mark_around(std::size_t i, std::size_t& lo, std::size_t& hi) {
+    const int w = static_cast<int>(i % kWords);
+    const int y = static_cast<int>((i / kWords) % static_cast<std::size_t>(Grid::kCapacityY));
+    const int z = static_cast<int>(i / (static_cast<std::size_t>(kWords) * Grid::kCapacityY));
+    const bool all = moves_ == GuideMoves::kAll;
+    const bool row_ok[2][3] = {{y > 0, true, y + 1 < extent_.y}, {z > 0, true, z + 1 < extent_.z}};
+    const bool word_ok[3] = {kWords > 1 && w > 0, true, kWords > 1 && w + 1 < kWords};
+    for (int dz = 0; dz < 3; ++dz) {
+      for (int dy = 0; dy < 3; ++dy) {
+        const bool centre_row = dy == 1 && dz == 1;
+        if (!row_ok[0][dy] || !row_ok[1][dz] || (!all && dy != 1 && dz != 1)) continue;
+        const std::size_t base = Plane::row_word(y + dy - 1, z + dz - 1) + static_cast<std::size_t>(w);
+        for (int k = 0; k < 3; ++k) {
+          if (!word_ok[k] || (!all && !centre_row && k != 1)) continue;
+          const std::size_t j = base + static_cast<std::size_t>(k) - 1U;
+          mark(s_->candidate, j);
+          const std::size_t m = j / 32U;
+          if (m < lo) lo = m;
+          if (m > hi) hi = m;
+        }
+      }
+    }
+  }
+
+  static unsigned lowest_bit(Word v) {
+#if defined(__GNUC__) || defined(__clang__)
+    return static_cast<unsigned>(__builtin_ctz(v));
+#else
+    unsigned n = 0;
+    while ((v & 1U) == 0U) {
+      v >>= 1U;
+      ++n;
+    }
+    return n;
+#endif
   }
 
   // --- the route ----------------------------------------------------------
@@ -294,8 +378,10 @@ class GuideWave {
   const Grid* grid_ = nullptr;
   GuideScratch<Grid>* s_ = nullptr;
   Cell extent_{0, 0, 0};
-  Cell lo_{0, 0, 0};  // bounding box of the labelled cells, x in row words
-  Cell hi_{0, 0, 0};
+  std::size_t active_lo_ = 0;  // range of mark words holding active marks
+  std::size_t active_hi_ = 0;
+  int last_word_ = 0;  // the extent's last word of a row, and its cells
+  Word last_mask_ = 0U;
   std::uint32_t layer_ = 0;
   GuideMoves moves_ = GuideMoves::kFaces;
   bool done_ = true;

@@ -61,8 +61,10 @@ void print_summary(const mpso_host::CliOptions& opt, const mpso_host::Scenario& 
   using mpso_host::format_float;
   std::printf("scenario    %s (%dx%dx%d, %zu boxes, %zu cells), grid capacity %s\n", s.name.c_str(), s.extent[0],
               s.extent[1], s.extent[2], s.boxes.size(), s.cells.size(), o.capacity.c_str());
-  std::printf("preset      %s, seed %u, %u particles, %u waypoints\n", opt.preset.c_str(), opt.seed,
+  std::printf("preset      %s, seed %u, %u particles, %u waypoints", opt.preset.c_str(), opt.seed,
               static_cast<unsigned>(p.particles), static_cast<unsigned>(p.waypoints));
+  if (o.waypoints > p.waypoints) std::printf(" (%d for the guide route's turns)", o.waypoints);
+  std::printf("\n");
   std::printf("start/goal  %s -> %s\n", cell_text(s.start).c_str(), cell_text(s.goal).c_str());
   std::printf("status      %s (%s)\n", mpso::status_name(o.status), mpso::status_message(o.status));
   const float line = straight_line(s);
@@ -75,7 +77,11 @@ void print_summary(const mpso_host::CliOptions& opt, const mpso_host::Scenario& 
   if (o.status != mpso::Status::kUnreachable) {
     std::printf("iterations  %u (%s), evaluations %u\n", o.result.iterations, stop_text(o.stop), o.result.evaluations);
   }
-  std::printf("time        %.2f ms planning, %.2f ms reachability proof\n", o.plan_ms, o.reach_ms);
+  if (p.guide_first) {
+    std::printf("time        %.2f ms planning (the guide wave is the reachability proof)\n", o.plan_ms);
+  } else {
+    std::printf("time        %.2f ms planning, %.2f ms reachability proof\n", o.plan_ms, o.reach_ms);
+  }
   if (!o.result.waypoints.empty()) {
     std::printf("waypoints   %zu:", o.result.waypoints.size());
     for (std::size_t i = 0; i < o.result.waypoints.size(); ++i) {

@@ -39,6 +39,7 @@ struct RunOutcome {
   std::string detail;     // what a bad-input status refers to, when the status alone does not say
   mpso::StopReason stop = mpso::StopReason::kNone;
   int guide_turns = 0;  // most turning points of a guide route
+  int waypoints = 0;    // the search's waypoint count (raised for a guide route)
 };
 
 template <int NX, int NY, int NZ>
@@ -83,10 +84,14 @@ RunOutcome run_on(const RunRequest& req) {
     out.status = mpso::Status::kStartEqualsGoal;
     return out;
   }
+  // A preset that traces the guide first proves an unreachable goal with its
+  // wave (kUnreachable); the others get the separate proof.
   auto t0 = std::chrono::steady_clock::now();
-  out.status = mpso::check_reachable(ws.grid, s.start, s.goal, ws.reached);
-  out.reach_ms = ms_since(t0);
-  if (out.status != mpso::Status::kOk) return out;
+  if (!req.params.guide_first) {
+    out.status = mpso::check_reachable(ws.grid, s.start, s.goal, ws.reached);
+    out.reach_ms = ms_since(t0);
+    if (out.status != mpso::Status::kOk) return out;
+  }
 
   t0 = std::chrono::steady_clock::now();
   auto& planner = ws.planner;
@@ -116,6 +121,7 @@ RunOutcome run_on(const RunRequest& req) {
   out.stop = p.stop_reason;
   out.result.evaluations = p.evaluations;
   out.guide_turns = planner.guide_turns();
+  out.waypoints = planner.waypoints();
   if (st == mpso::Status::kOk) {
     out.result.length = p.best.length;
     for (int i = 0; i < planner.best_point_count(); ++i) {
