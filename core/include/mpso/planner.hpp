@@ -7,6 +7,10 @@
 // sized by the template parameters; the planner holds pointers to the
 // caller's grid and guide scratch and nothing else outside itself.
 //
+// The parts: the swarm and its phase machine are this class; the path costs
+// are PathEvaluator's, the local search on gbest GbestRefiner's, the guide
+// routes GuideSeeder's.
+//
 // Use: start(grid, s, d, params, seed), then step(budget) until it returns
 // something other than kRunning (or plan() to do both at once). The best path
 // so far is readable at any time through best_waypoint()/best_cost().
@@ -16,10 +20,12 @@
 #include <cstdint>
 
 #include "mpso/cell.hpp"
+#include "mpso/gbest_refiner.hpp"
 #include "mpso/guide_seeder.hpp"
 #include "mpso/lattice.hpp"
 #include "mpso/params.hpp"
 #include "mpso/path_cost.hpp"
+#include "mpso/path_evaluator.hpp"
 #include "mpso/segment.hpp"
 #include "mpso/status.hpp"
 #include "mpso/vec3.hpp"
@@ -44,7 +50,8 @@ class Planner {
   static_assert(MaxWaypoints >= 1 && MaxWaypoints <= 256, "MaxWaypoints out of range");
 
  public:
-  using Waypoints = Eigen::Matrix<float, 3, MaxWaypoints>;
+  using Evaluator = PathEvaluator<Grid, MaxWaypoints>;
+  using Waypoints = typename Evaluator::Waypoints;
   using Scratch = typename GuideSeeder<Grid, MaxWaypoints>::Scratch;
   static constexpr int kMaxParticles = MaxParticles;
   static constexpr int kMaxWaypoints = MaxWaypoints;
@@ -65,26 +72,25 @@ class Planner {
     if (s != Status::kOk) return s;
     grid_ = &grid;
     params_ = params;
-    n_ = params.waypoints;
     rng_ = Xorshift32(seed);
     guide_.reset(scratch);
     start_cell_ = start_cell;
     goal_cell_ = goal_cell;
-    start_ = cell_centre(start_cell);
-    goal_ = cell_centre(goal_cell);
-    for (int i = 0; i < MaxWaypoints; ++i) step_[i] = 1.0F;
-    const Cell e = grid.extent();
-    upper_ = Vec3(static_cast<float>(e.x - 1), static_cast<float>(e.y - 1), static_cast<float>(e.z - 1));
+    eval_.reset(grid, cell_centre(start_cell), cell_centre(goal_cell), params.waypoints);
+    refiner_.reset();
+    const Vec3& origin = eval_.start();
+    const Vec3& target = eval_.goal();
+    const Vec3& top = eval_.upper();
     // Random particles start in the S-D box grown by half the S-D distance
     // (at least 4 cells), clipped to the grid: on a big map with a short
     // route, uniform over the whole grid would start them far from it.
-    const float margin_raw = 0.5F * segment_length(start_, goal_);
+    const float margin_raw = 0.5F * segment_length(origin, target);
     const float margin = margin_raw > 4.0F ? margin_raw : 4.0F;
     for (int a = 0; a < 3; ++a) {
-      const float lo = (start_(a) < goal_(a) ? start_(a) : goal_(a)) - margin;
-      const float hi = (start_(a) > goal_(a) ? start_(a) : goal_(a)) + margin;
+      const float lo = (origin(a) < target(a) ? origin(a) : target(a)) - margin;
+      const float hi = (origin(a) > target(a) ? origin(a) : target(a)) + margin;
       init_lo_(a) = lo > 0.0F ? lo : 0.0F;
-      init_hi_(a) = hi < upper_(a) ? hi : upper_(a);
+      init_hi_(a) = hi < top(a) ? hi : top(a);
     }
     iteration_ = 0;
     evaluations_ = 0;
@@ -128,8 +134,9 @@ class Planner {
           }
           break;
         case Phase::kRefine:
-          refine_waypoint(cursor_);
-          if (++cursor_ == n_) finish_iteration_work(true);
+          ++evaluations_;  // one refinement trial
+          refiner_.refine(eval_, gbest_, gbest_cost_, cursor_);
+          if (++cursor_ == n()) finish_iteration_work(true);
           break;
         case Phase::kGuide:
           if (!guide_.grow(start_cell_)) finish_guide();
@@ -169,16 +176,16 @@ class Planner {
   // Best path so far: S, the waypoints, D. Before any evaluation it is the
   // straight line's end points only (count 2). Check best_cost().feasible()
   // (or status() == kOk) before flying it.
-  int best_point_count() const { return has_gbest() ? n_ + 2 : 2; }
+  int best_point_count() const { return has_gbest() ? n() + 2 : 2; }
   Vec3 best_point(int i) const {
-    if (i <= 0) return start_;
-    if (i >= best_point_count() - 1) return goal_;
+    if (i <= 0) return eval_.start();
+    if (i >= best_point_count() - 1) return eval_.goal();
     return gbest_.col(i - 1);
   }
   PathCost best_cost() const { return gbest_cost_; }
   const Params& params() const { return params_; }
   // The search's waypoint count n (Params::waypoints, or more for a guide route).
-  int waypoints() const { return n_; }
+  int waypoints() const { return n(); }
   // Most turning points of a guide route traced so far (0 before any): more
   // than kMaxWaypoints means the route did not fit (kRouteOverCapacity).
   int guide_turns() const { return guide_.needed_waypoints(); }
@@ -187,6 +194,7 @@ class Planner {
   enum class Phase : std::uint8_t { kIdle, kInit, kSwarm, kRefine, kGuide, kDone };
 
   bool has_gbest() const { return gbest_cost_.blocked_cells != UINT32_MAX; }
+  int n() const { return eval_.waypoints(); }
 
   static bool finite_in(float v, float lo, float hi) { return v >= lo && v <= hi; }  // false for NaN
 
@@ -221,7 +229,9 @@ class Planner {
 
   void init_particle(int k) {
     Waypoints& x = x_[k];
-    const int n = n_;
+    const int n = this->n();
+    const Vec3& origin = eval_.start();
+    const Vec3& target = eval_.goal();
     if (guide_seeded(k)) {
       const int pass = k == guide_particle(1) && guide_seeded_ > 1 ? 1 : 0;
       Vec3 turns[static_cast<std::size_t>(MaxWaypoints)];
@@ -230,7 +240,7 @@ class Planner {
     } else if (params_.straight_line_particle && k == 0) {
       for (int i = 0; i < n; ++i) {
         const float f = static_cast<float>(i + 1) / static_cast<float>(n + 1);
-        x.col(i) = start_ + f * (goal_ - start_);
+        x.col(i) = origin + f * (target - origin);
       }
     } else {
       for (int i = 0; i < n; ++i)
@@ -241,7 +251,7 @@ class Planner {
       for (int a = 0; a < 3; ++a) v_[k](a, i) = rng_.uniform(-params_.max_speed, params_.max_speed);
     settle(x);
     ++evaluations_;
-    cost_[k] = evaluate(x);
+    cost_[k] = eval_.evaluate(x);
     pbest_[k] = x;
     pbest_cost_[k] = cost_[k];
     improved_[k] = true;
@@ -251,7 +261,7 @@ class Planner {
   void move_particle(int k) {
     Waypoints& x = x_[k];
     Waypoints& v = v_[k];
-    const int n = n_;
+    const int n = this->n();
     const float w = (params_.adaptive_inertia && improved_[k]) ? params_.inertia_improved : params_.inertia;
     const float vmax = params_.max_speed;
     for (int i = 0; i < n; ++i) {
@@ -269,68 +279,12 @@ class Planner {
     }
     settle(x);
     ++evaluations_;
-    cost_[k] = evaluate(x, pbest_cost_[k].blocked_cells);  // worse than pbest: no need to finish
+    cost_[k] = eval_.evaluate(x, pbest_cost_[k].blocked_cells);  // worse than pbest: no need to finish
     improved_[k] = cost_[k] < pbest_cost_[k];
     if (improved_[k]) {
       pbest_[k] = x;
       pbest_cost_[k] = cost_[k];
       offer_gbest(pbest_[k], pbest_cost_[k]);
-    }
-  }
-
-  // Local search on gbest, one waypoint per call: first pull the waypoint
-  // towards the midpoint of its neighbours (the shortest place for it),
-  // halving the pull until it is allowed; failing that, a pattern move of
-  // +-step along each axis, whose step grows on success and halves on
-  // failure, which lets waypoints settle onto obstacle corners.
-  void refine_waypoint(int i) {
-    // One refinement call counts as one evaluation: at most kHalvings + 6
-    // pairs of segment tests and one re-summed path.
-    ++evaluations_;
-    const Vec3 prev = i == 0 ? start_ : Vec3(gbest_.col(i - 1));
-    const Vec3 next = i == n_ - 1 ? goal_ : Vec3(gbest_.col(i + 1));
-    const Vec3 here = gbest_.col(i);
-    const PathCost before = local_cost(prev, here, next);
-    Vec3 target = 0.5F * (prev + next);
-    constexpr int kHalvings = 4;
-    for (int h = 0; h < kHalvings; ++h) {
-      Vec3 candidate = target;
-      snap(candidate);
-      const PathCost after = local_cost(prev, candidate, next, before.blocked_cells);
-      if (after < before) {
-        accept_refinement(i, candidate, before, after);
-        return;
-      }
-      target = 0.5F * (target + here);
-    }
-    const float pattern_step = step_[i];
-    for (int a = 0; a < 3; ++a) {
-      for (int sign = -1; sign <= 1; sign += 2) {
-        Vec3 candidate = here;
-        candidate(a) = candidate(a) + static_cast<float>(sign) * pattern_step;
-        clamp_to_grid(candidate);
-        snap(candidate);
-        const PathCost after = local_cost(prev, candidate, next, before.blocked_cells);
-        if (after < before) {
-          accept_refinement(i, candidate, before, after);
-          step_[i] = pattern_step < kMaxPatternStep ? 2.0F * pattern_step : kMaxPatternStep;
-          return;
-        }
-      }
-    }
-    step_[i] = pattern_step > kLatticeStep ? 0.5F * pattern_step : kLatticeStep;
-  }
-
-  // The moved waypoint changes two segments only: the blocked count follows
-  // from their local costs (the same per-segment counts evaluate() makes);
-  // the length is re-summed in evaluate()'s order so it has the same bits.
-  void accept_refinement(int i, const Vec3& p, const PathCost& before, const PathCost& after) {
-    Waypoints trial = gbest_;
-    trial.col(i) = p;
-    const PathCost total{gbest_cost_.blocked_cells - before.blocked_cells + after.blocked_cells, path_length(trial)};
-    if (total < gbest_cost_) {
-      gbest_ = trial;
-      gbest_cost_ = total;
     }
   }
 
@@ -353,13 +307,13 @@ class Planner {
       for (int i = 0; i < m; ++i) x.col(i) = turns[i];
       route_turns_[pass] = m;
       guide_seeded_ = pass + 1;
-      if (m > n_) n_ = m;  // every particle gets the room the route needs
+      if (m > n()) eval_.set_waypoints(m);  // every particle gets the room the route needs
     } else {
-      if (m > n_) grow_waypoints(m);
+      if (m > n()) grow_waypoints(m);
       Waypoints guide;
       spread_along(turns, m, guide);
       ++evaluations_;
-      offer_gbest(guide, evaluate(guide));
+      offer_gbest(guide, eval_.evaluate(guide));
     }
     // The face wave's and the diagonal wave's routes often go different ways
     // round a building; the swarm keeps whichever is shorter.
@@ -371,7 +325,7 @@ class Planner {
     if (before_swarm) return;
     // Restart the swarm around the best route.
     for (int k = 0; k < params_.particles; ++k) {
-      for (int i = 0; i < n_; ++i)
+      for (int i = 0; i < n(); ++i)
         for (int a = 0; a < 3; ++a) x_[k](a, i) = gbest_(a, i) + rng_.uniform(-1.0F, 1.0F);
       settle(x_[k]);
     }
@@ -382,15 +336,15 @@ class Planner {
   // one evaluation), every pbest becomes that path, the new velocity columns
   // start at rest.
   void grow_waypoints(int n) {
-    const int old = n_;
+    const int old = this->n();
     Vec3 pts[static_cast<std::size_t>(MaxWaypoints)];
     for (int i = 0; i < old; ++i) pts[i] = gbest_.col(i);
-    n_ = n;
+    eval_.set_waypoints(n);
     spread_along(pts, old, gbest_);
     ++evaluations_;
-    gbest_cost_ = evaluate(gbest_);
+    gbest_cost_ = eval_.evaluate(gbest_);
     for (int k = 0; k < params_.particles; ++k) {
-      for (int i = old; i < n_; ++i) v_[k].col(i) = Vec3::Zero();
+      for (int i = old; i < n; ++i) v_[k].col(i) = Vec3::Zero();
       pbest_[k] = gbest_;
       pbest_cost_[k] = gbest_cost_;
     }
@@ -402,10 +356,10 @@ class Planner {
   void spread_along(const Vec3* turns, int m, Waypoints& out) const {
     Vec3 pts[static_cast<std::size_t>(MaxWaypoints) + 2U];
     int count = 0;
-    pts[count++] = start_;
+    pts[count++] = eval_.start();
     for (int i = 0; i < m; ++i) pts[count++] = turns[i];
-    pts[count++] = goal_;
-    while (count < n_ + 2) {
+    pts[count++] = eval_.goal();
+    while (count < n() + 2) {
       int longest = 0;
       float best = -1.0F;
       for (int j = 0; j + 1 < count; ++j) {
@@ -421,7 +375,7 @@ class Planner {
       pts[longest + 1] = mid;
       ++count;
     }
-    for (int i = 0; i < n_; ++i) out.col(i) = pts[i + 1];
+    for (int i = 0; i < n(); ++i) out.col(i) = pts[i + 1];
   }
 
   static bool exact_midpoint(const Vec3& a, const Vec3& b) {
@@ -463,8 +417,8 @@ class Planner {
   // Insertion sort of the waypoints by their projection on S->D, so a random
   // particle starts as a path that goes forward rather than a zig-zag.
   void sort_along_route(Waypoints& x) const {
-    const Vec3 dir = goal_ - start_;
-    const int n = n_;
+    const Vec3 dir = eval_.goal() - eval_.start();
+    const int n = this->n();
     for (int i = 1; i < n; ++i) {
       const Vec3 key = x.col(i);
       const float kp = along(key, dir);
@@ -477,27 +431,19 @@ class Planner {
     }
   }
   float along(const Vec3& p, const Vec3& dir) const {
-    const Vec3 r = p - start_;
+    const Vec3 r = p - eval_.start();
     return r.x() * dir.x() + r.y() * dir.y() + r.z() * dir.z();
-  }
-
-  void clamp_to_grid(Vec3& p) const {
-    for (int a = 0; a < 3; ++a) p(a) = p(a) < 0.0F ? 0.0F : (p(a) > upper_(a) ? upper_(a) : p(a));
   }
 
   // Clamp into the grid, round onto the lattice, repair waypoints in obstacles.
   void settle(Waypoints& x) const {
-    for (int i = 0; i < n_; ++i) {
+    for (int i = 0; i < n(); ++i) {
       Vec3 p = x.col(i);
-      clamp_to_grid(p);
-      snap(p);
+      eval_.clamp_to_grid(p);
+      Evaluator::snap(p);
       if (params_.repair_radius > 0U && !point_free(*grid_, p)) repair(p);
       x.col(i) = p;
     }
-  }
-
-  static void snap(Vec3& p) {
-    for (int a = 0; a < 3; ++a) p(a) = snap_to_lattice(p(a));
   }
 
   // The paper's repair: a waypoint inside an obstacle is relocated outside it,
@@ -539,56 +485,12 @@ class Planner {
     return (lattice + kLatticeScale / 2) >> 8;  // floor((lattice + 128) / 256); v >= 0 here
   }
 
-  // Cost of a whole path. Once more than `cap` blocked cells are found the
-  // walk stops early and the (partial) cost returned is certain to compare
-  // worse than any cost with at most `cap` blocked cells; below the cap the
-  // result is exact.
-  PathCost evaluate(const Waypoints& x, std::uint32_t cap = UINT32_MAX - kMaxBlockedPerSegment) const {
-    PathCost total{0U, 0.0F};
-    Vec3 prev = start_;
-    for (int i = 0; i <= n_; ++i) {
-      const Vec3 next = i == n_ ? goal_ : Vec3(x.col(i));
-      const std::uint32_t room = cap - total.blocked_cells + 1U;
-      const PathCost c = segment_cost(*grid_, prev, next, room < kMaxBlockedPerSegment ? room : kMaxBlockedPerSegment);
-      total.blocked_cells += c.blocked_cells;
-      total.length = total.length + c.length;
-      if (total.blocked_cells > cap) return total;
-      prev = next;
-    }
-    return total;
-  }
-
-  // The length part of evaluate(), summed in the same order (so the same bits).
-  float path_length(const Waypoints& x) const {
-    float length = 0.0F;
-    Vec3 prev = start_;
-    for (int i = 0; i <= n_; ++i) {
-      const Vec3 next = i == n_ ? goal_ : Vec3(x.col(i));
-      length = length + segment_length(prev, next);
-      prev = next;
-    }
-    return length;
-  }
-
-  // Cost of the two segments a-b-c, counted per segment as evaluate() does;
-  // a segment stops counting past `cap` blocked cells (the result then
-  // compares worse than any cost with at most `cap`).
-  PathCost local_cost(const Vec3& a, const Vec3& b, const Vec3& c,
-                      std::uint32_t cap = kMaxBlockedPerSegment) const {
-    const std::uint32_t stop = cap < kMaxBlockedPerSegment ? cap + 1U : kMaxBlockedPerSegment;
-    const PathCost ab = segment_cost(*grid_, a, b, stop);
-    const PathCost bc = segment_cost(*grid_, b, c, stop);
-    return PathCost{ab.blocked_cells + bc.blocked_cells, ab.length + bc.length};
-  }
-
   void offer_gbest(const Waypoints& x, const PathCost& c) {
     if (!has_gbest() || c < gbest_cost_) {
       gbest_ = x;
       gbest_cost_ = c;
     }
   }
-
-  static constexpr float kMaxPatternStep = 4.0F;  // cells
 
   const Grid* grid_ = nullptr;
   GuideSeeder<Grid, MaxWaypoints> guide_{};
@@ -597,11 +499,9 @@ class Planner {
   int guide_seeded_ = 0;     // guide passes whose route seeds a particle
   int route_turns_[2] = {};  // turning points of each pass's route, waiting in its particle
   Params params_{};
-  int n_ = 0;  // waypoints per particle in this search
+  Evaluator eval_{};  // the grid, S, D and the waypoint count n of this search
+  GbestRefiner<Grid, MaxWaypoints> refiner_{};
   Xorshift32 rng_{};
-  Vec3 start_{Vec3::Zero()};
-  Vec3 goal_{Vec3::Zero()};
-  Vec3 upper_{Vec3::Zero()};  // largest cell-centre coordinate on each axis
   Vec3 init_lo_{Vec3::Zero()};  // box of the random initial waypoints
   Vec3 init_hi_{Vec3::Zero()};
 
@@ -611,7 +511,6 @@ class Planner {
   PathCost cost_[static_cast<std::size_t>(MaxParticles)]{};
   PathCost pbest_cost_[static_cast<std::size_t>(MaxParticles)]{};
   bool improved_[static_cast<std::size_t>(MaxParticles)]{};    // last move improved pbest: adaptive inertia keeps momentum
-  float step_[static_cast<std::size_t>(MaxWaypoints)];  // pattern-move step per gbest waypoint, cells
   Waypoints gbest_{Waypoints::Zero()};
   PathCost gbest_cost_{UINT32_MAX, 0.0F};
 

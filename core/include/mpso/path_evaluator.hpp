@@ -1,0 +1,92 @@
+// The fitness of paths S, P1 .. Pn, D over one grid: whole paths for the
+// swarm, two-segment pieces for the gbest refinement, summed in one fixed
+// order so that the same path always has the same bits. Also the two rules
+// every waypoint obeys: inside the grid's cell-centre box, on the lattice.
+#pragma once
+
+#include <cstdint>
+
+#include "mpso/lattice.hpp"
+#include "mpso/path_cost.hpp"
+#include "mpso/vec3.hpp"
+
+namespace mpso {
+
+template <class Grid, int MaxWaypoints>
+class PathEvaluator {
+ public:
+  using Waypoints = Eigen::Matrix<float, 3, MaxWaypoints>;
+
+  void reset(const Grid& grid, const Vec3& start, const Vec3& goal, int waypoints) {
+    grid_ = &grid;
+    start_ = start;
+    goal_ = goal;
+    n_ = waypoints;
+    const Cell e = grid.extent();
+    upper_ = Vec3(static_cast<float>(e.x - 1), static_cast<float>(e.y - 1), static_cast<float>(e.z - 1));
+  }
+  void set_waypoints(int n) { n_ = n; }
+
+  const Grid& grid() const { return *grid_; }
+  const Vec3& start() const { return start_; }
+  const Vec3& goal() const { return goal_; }
+  const Vec3& upper() const { return upper_; }  // largest cell-centre coordinate on each axis
+  int waypoints() const { return n_; }
+
+  // Cost of a whole path. Once more than `cap` blocked cells are found the
+  // walk stops early and the (partial) cost returned is certain to compare
+  // worse than any cost with at most `cap` blocked cells; below the cap the
+  // result is exact.
+  PathCost evaluate(const Waypoints& x, std::uint32_t cap = UINT32_MAX - kMaxBlockedPerSegment) const {
+    PathCost total{0U, 0.0F};
+    Vec3 prev = start_;
+    for (int i = 0; i <= n_; ++i) {
+      const Vec3 next = i == n_ ? goal_ : Vec3(x.col(i));
+      const std::uint32_t room = cap - total.blocked_cells + 1U;
+      const PathCost c = segment_cost(*grid_, prev, next, room < kMaxBlockedPerSegment ? room : kMaxBlockedPerSegment);
+      total.blocked_cells += c.blocked_cells;
+      total.length = total.length + c.length;
+      if (total.blocked_cells > cap) return total;
+      prev = next;
+    }
+    return total;
+  }
+
+  // The length part of evaluate(), summed in the same order (so the same bits).
+  float path_length(const Waypoints& x) const {
+    float length = 0.0F;
+    Vec3 prev = start_;
+    for (int i = 0; i <= n_; ++i) {
+      const Vec3 next = i == n_ ? goal_ : Vec3(x.col(i));
+      length = length + segment_length(prev, next);
+      prev = next;
+    }
+    return length;
+  }
+
+  // Cost of the two segments a-b-c, counted per segment as evaluate() does;
+  // a segment stops counting past `cap` blocked cells (the result then
+  // compares worse than any cost with at most `cap`).
+  PathCost local_cost(const Vec3& a, const Vec3& b, const Vec3& c, std::uint32_t cap = kMaxBlockedPerSegment) const {
+    const std::uint32_t stop = cap < kMaxBlockedPerSegment ? cap + 1U : kMaxBlockedPerSegment;
+    const PathCost ab = segment_cost(*grid_, a, b, stop);
+    const PathCost bc = segment_cost(*grid_, b, c, stop);
+    return PathCost{ab.blocked_cells + bc.blocked_cells, ab.length + bc.length};
+  }
+
+  void clamp_to_grid(Vec3& p) const {
+    for (int a = 0; a < 3; ++a) p(a) = p(a) < 0.0F ? 0.0F : (p(a) > upper_(a) ? upper_(a) : p(a));
+  }
+  static void snap(Vec3& p) {
+    for (int a = 0; a < 3; ++a) p(a) = snap_to_lattice(p(a));
+  }
+
+ private:
+  const Grid* grid_ = nullptr;
+  Vec3 start_{Vec3::Zero()};
+  Vec3 goal_{Vec3::Zero()};
+  Vec3 upper_{Vec3::Zero()};
+  int n_ = 0;
+};
+
+}  // namespace mpso
