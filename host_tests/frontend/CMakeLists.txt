@@ -101,6 +101,15 @@ foreach(kind urban walls)
   endforeach()
 endforeach()
 
+# --- regression worlds (copies of ../shared/regressions/) ---------------------
+# dense-city-64: the tuned preset said no_path (its route needs 14 turns, more
+# than the 8 waypoints it had); a path exists (Theta* 129.536).
+foreach(seed 1 2 3)
+  cli_test(regression_dense_city_64_seed${seed} --expect 0 --status ok
+    --validate ${CHECK} ${DATA}/regressions/dense-city-64.json ${seed}
+    -- ${PLAN} ${DATA}/regressions/dense-city-64.json --json --seed ${seed})
+endforeach()
+
 # --- pictures ----------------------------------------------------------------
 cli_test(svg_env2 --expect 0 --file-contains ${WORK}/env2.svg "</svg>"
   -- ${PLAN} ${SCEN}/paper-env2.json --svg ${WORK}/env2.svg)
