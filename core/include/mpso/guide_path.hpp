@@ -100,34 +100,31 @@ class GuideWave {
     if (done_) return false;
     const unsigned from = layer_ % 3U + 1U;
     const unsigned to = (layer_ + 1U) % 3U + 1U;
-    // Candidates: the words next to an active one. The active marks are
-    // cleared on the way and set again below for the words this layer labels.
-    std::size_t lo = kMarkWords, hi = 0;
-    for (std::size_t m = active_lo_; m <= active_hi_ && m < kMarkWords; ++m) {
-      Word bits = s_->active[m];
-      s_->active[m] = 0U;
-      while (bits != 0U) {
-        const std::size_t i = m * 32U + lowest_bit(bits);
-        bits &= bits - 1U;
-        mark_around(i, lo, hi);
-      }
-    }
+    // Candidates: the words next to an active one (a dilation of the active
+    // marks, bit-parallel over the mark words), then each computed once. The
+    // active marks are rebuilt for the words this layer labels.
+    std::size_t lo = 0, hi = 0;
+    candidates_around_active(lo, hi);
+    const Word lx = (from & 1U) != 0U ? Word{0} : ~Word{0};  // label `from` = (low ^ lx) & (high ^ hx)
+    const Word hx = (from & 2U) != 0U ? Word{0} : ~Word{0};
     bool grew = false;
     active_lo_ = kMarkWords;
     active_hi_ = 0;
     // Labels written in this pass carry `to`, never `from`, so a word updated
     // before its neighbours does not change what they read as the last layer.
-    for (std::size_t m = lo; m <= hi && m < kMarkWords; ++m) {
+    for (std::size_t m = lo; m <= hi; ++m) {
       Word bits = s_->candidate[m];
       s_->candidate[m] = 0U;
       while (bits != 0U) {
         const std::size_t i = m * 32U + lowest_bit(bits);
         bits &= bits - 1U;
+        if (i >= Plane::kWordCount) break;
         const int w = static_cast<int>(i % kWords);
         const int y = static_cast<int>((i / kWords) % static_cast<std::size_t>(Grid::kCapacityY));
         const int z = static_cast<int>(i / (static_cast<std::size_t>(kWords) * Grid::kCapacityY));
-        const Word fresh = (moves_ == GuideMoves::kFaces ? face_layer(w, y, z, from) : box_layer(w, y, z, from)) &
-                           ~reached(i);
+        if (y >= extent_.y || z >= extent_.z) continue;  // a row of the capacity outside the extent
+        const Word fresh = (moves_ == GuideMoves::kFaces ? face_layer(i, w, y, z, lx, hx)
+                                                         : box_layer(i, w, y, z, lx, hx)) & ~reached(i);
         if (fresh == 0U) continue;
         if ((to & 1U) != 0U) s_->low.word(i) |= fresh;
         if ((to & 2U) != 0U) s_->high.word(i) |= fresh;
@@ -173,39 +170,6 @@ class GuideWave {
  private:
   // --- one row word of a layer ---------------------------------------------
 
-  // The label and occupancy words of the rows around word w of row (y, z):
-  // [dz + 1][dy + 1][dw + 1] for word w + dw of row (y + dy, z + dz); 0
-  // outside the extent (labels are only ever set on free cells inside it,
-  // so only occupancy needs the last word's mask). A face wave reads the
-  // centre row and its four face rows only.
-  struct Around {
-    Word free[3][3][3];
-    Word last[3][3][3];  // labelled by the last layer (or three, six... back)
-  };
-  void load_around(int w, int y, int z, unsigned from, bool faces_only, Around& a) const {
-    const bool row_ok[2][3] = {{y > 0, true, y + 1 < extent_.y}, {z > 0, true, z + 1 < extent_.z}};
-    const bool word_ok[3] = {kWords > 1 && w > 0, true, kWords > 1 && w + 1 < kWords};
-    const Word lx = (from & 1U) != 0U ? Word{0} : ~Word{0};
-    const Word hx = (from & 2U) != 0U ? Word{0} : ~Word{0};
-    for (int dz = 0; dz < 3; ++dz) {
-      for (int dy = 0; dy < 3; ++dy) {
-        const bool wanted = !faces_only || dy == 1 || dz == 1;
-        const bool inside = wanted && row_ok[0][dy] && row_ok[1][dz];
-        const std::size_t base = inside ? Plane::row_word(y + dy - 1, z + dz - 1) + static_cast<std::size_t>(w) : 0U;
-        for (int k = 0; k < 3; ++k) {
-          if (!inside || !word_ok[k] || (faces_only && k != 1 && (dy != 1 || dz != 1))) {
-            a.free[dz][dy][k] = 0U;
-            a.last[dz][dy][k] = 0U;
-            continue;
-          }
-          const std::size_t i = base + static_cast<std::size_t>(k) - 1U;
-          const Word mask = w + k - 1 == last_word_ ? last_mask_ : ~Word{0};
-          a.free[dz][dy][k] = ~grid_->plane().word(i) & mask;
-          a.last[dz][dy][k] = (s_->low.word(i) ^ lx) & (s_->high.word(i) ^ hx);
-        }
-      }
-    }
-  }
   Word reached(std::size_t i) const { return s_->low.word(i) | s_->high.word(i); }
   // Bit x of the result is bit x - 1 (up) or x + 1 (down) of the row whose
   // words w - 1, w, w + 1 are v[0], v[1], v[2]: a move of +1 or -1 along x.
@@ -213,12 +177,21 @@ class GuideWave {
   static Word down(const Word v[3]) { return (v[1] >> 1U) | (v[2] << kTop); }
 
   // Face moves: free cells next to a labelled cell along x, y or z.
-  Word face_layer(int w, int y, int z, unsigned from) const {
-    Around a;
-    load_around(w, y, z, from, true, a);
-    const Word* f = a.last[1][1];
-    const Word near = up(f) | down(f) | a.last[1][0][1] | a.last[1][2][1] | a.last[0][1][1] | a.last[2][1][1];
-    return near & a.free[1][1][1];
+  Word face_layer(std::size_t i, int w, int y, int z, Word lx, Word hx) const {
+    constexpr std::size_t kRow = kWords;
+    constexpr std::size_t kPlane = kRow * static_cast<std::size_t>(Grid::kCapacityY);
+    const auto last = [&](std::size_t j) { return (s_->low.word(j) ^ lx) & (s_->high.word(j) ^ hx); };
+    const Word f = last(i);
+    Word near = (f << 1U) | (f >> 1U);
+    if (kWords > 1) {
+      if (w > 0) near |= last(i - 1U) >> kTop;
+      if (w + 1 < kWords) near |= last(i + 1U) << kTop;
+    }
+    if (y > 0) near |= last(i - kRow);
+    if (y + 1 < extent_.y) near |= last(i + kRow);
+    if (z > 0) near |= last(i - kPlane);
+    if (z + 1 < extent_.z) near |= last(i + kPlane);
+    return near & ~grid_->plane().word(i) & (w == last_word_ ? last_mask_ : ~Word{0});
   }
 
   // All 26 moves with a free bounding box. For a move (dx, dy, dz) into row
@@ -226,17 +199,41 @@ class GuideWave {
   // (y - dy, z), (y, z - dz), s}; with A = the cells free in every row of R,
   // the move lands on bit x exactly when A holds x and x - dx and s is
   // labelled at x - dx. Over the three dx at once: A & spread_x(F_s & A).
-  Word box_layer(int w, int y, int z, unsigned from) const {
-    Around a;
-    load_around(w, y, z, from, false, a);
+  // Rows and words outside the extent read as 0 (labels are only ever set on
+  // free cells inside it, so only occupancy needs the last word's mask).
+  Word box_layer(std::size_t i, int w, int y, int z, Word lx, Word hx) const {
+    constexpr std::ptrdiff_t kRow = kWords;
+    constexpr std::ptrdiff_t kPlane = kRow * Grid::kCapacityY;
+    constexpr int k_first = kWords > 1 ? 0 : 1;  // one-word rows have no word w +- 1
+    constexpr int k_last = kWords > 1 ? 2 : 1;
+    const bool row_ok[2][3] = {{y > 0, true, y + 1 < extent_.y}, {z > 0, true, z + 1 < extent_.z}};
+    const bool word_ok[3] = {w > 0, true, w + 1 < kWords};
+    Word fr[3][3][3];  // [dz + 1][dy + 1][dw + 1]: free cells of word w + dw of row (y + dy, z + dz)
+    Word la[3][3][3];  // the same word's cells labelled by the last layer (or 3, 6, ... back)
+    for (int dz = 0; dz < 3; ++dz) {
+      for (int dy = 0; dy < 3; ++dy) {
+        const bool inside = row_ok[0][dy] && row_ok[1][dz];
+        const std::ptrdiff_t row = (dz - 1) * kPlane + (dy - 1) * kRow;
+        for (int k = k_first; k <= k_last; ++k) {
+          if (!inside || !word_ok[k]) {
+            fr[dz][dy][k] = 0U;
+            la[dz][dy][k] = 0U;
+            continue;
+          }
+          const auto j = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + row + (k - 1));
+          fr[dz][dy][k] = ~grid_->plane().word(j) & (w + k - 1 == last_word_ ? last_mask_ : ~Word{0});
+          la[dz][dy][k] = (s_->low.word(j) ^ lx) & (s_->high.word(j) ^ hx);
+        }
+      }
+    }
     Word out = 0U;
     for (int sz = 0; sz < 3; ++sz) {    // source row offset -dz + 1
       for (int sy = 0; sy < 3; ++sy) {  // source row offset -dy + 1
-        Word g[3];
+        Word g[3] = {0U, 0U, 0U};
         Word a_here = 0U;
-        for (int k = 0; k < 3; ++k) {
-          const Word all_free = a.free[1][1][k] & a.free[1][sy][k] & a.free[sz][1][k] & a.free[sz][sy][k];
-          g[k] = a.last[sz][sy][k] & all_free;
+        for (int k = k_first; k <= k_last; ++k) {
+          const Word all_free = fr[1][1][k] & fr[1][sy][k] & fr[sz][1][k] & fr[sz][sy][k];
+          g[k] = la[sz][sy][k] & all_free;
           if (k == 1) a_here = all_free;
         }
         out |= a_here & (g[1] | up(g) | down(g));
@@ -250,29 +247,72 @@ class GuideWave {
   static constexpr std::size_t kMarkWords = GuideScratch<Grid>::kMarkWords;
   static void mark(Word* marks, std::size_t i) { marks[i / 32U] |= Word{1} << (i % 32U); }
 
-  // Marks the words a move from word i can label: +-1 word in the same row
-  // and, in the rows around it (y, z +-1; a face wave only the four face
-  // rows), the same word and (26 moves) +-1 word. `lo`, `hi` span the marks.
-  void mark_around(std::size_t i, std::size_t& lo, std::size_t& hi) {
-    const int w = static_cast<int>(i % kWords);
-    const int y = static_cast<int>((i / kWords) % static_cast<std::size_t>(Grid::kCapacityY));
-    const int z = static_cast<int>(i / (static_cast<std::size_t>(kWords) * Grid::kCapacityY));
-    const bool all = moves_ == GuideMoves::kAll;
-    const bool row_ok[2][3] = {{y > 0, true, y + 1 < extent_.y}, {z > 0, true, z + 1 < extent_.z}};
-    const bool word_ok[3] = {kWords > 1 && w > 0, true, kWords > 1 && w + 1 < kWords};
-    for (int dz = 0; dz < 3; ++dz) {
-      for (int dy = 0; dy < 3; ++dy) {
-        const bool centre_row = dy == 1 && dz == 1;
-        if (!row_ok[0][dy] || !row_ok[1][dz] || (!all && dy != 1 && dz != 1)) continue;
-        const std::size_t base = Plane::row_word(y + dy - 1, z + dz - 1) + static_cast<std::size_t>(w);
-        for (int k = 0; k < 3; ++k) {
-          if (!word_ok[k] || (!all && !centre_row && k != 1)) continue;
-          const std::size_t j = base + static_cast<std::size_t>(k) - 1U;
-          mark(s_->candidate, j);
-          const std::size_t m = j / 32U;
-          if (m < lo) lo = m;
-          if (m > hi) hi = m;
+  // candidate = the words a move from an active word can label: +-1 word in
+  // the same row, the rows +-1 in y and z (a face wave: those four rows
+  // only), and for 26 moves their diagonals: the active marks dilated by bit
+  // shifts of +-1, +-kWords (a row) and +-kWords NY (a plane), separably for
+  // the 26 moves (active is the scratch between the passes). A shift may
+  // also mark a word across a row's end: such a candidate computes nothing
+  // new (it is computed from its true neighbours), so it costs only time.
+  // Clears `active`; [lo, hi] spans the candidate mark words.
+  void candidates_around_active(std::size_t& lo, std::size_t& hi) {
+    constexpr std::size_t kRow = kWords;
+    constexpr std::size_t kPlane = kRow * static_cast<std::size_t>(Grid::kCapacityY);
+    Word* active = s_->active;
+    Word* cand = s_->candidate;
+    std::size_t a_lo = active_lo_, a_hi = active_hi_;
+    if (moves_ == GuideMoves::kFaces) {
+      lo = a_lo;
+      hi = a_hi;
+      dilate(active, a_lo, a_hi, cand, lo, hi, kWords > 1 ? 1U : 0U, kRow, kPlane);
+    } else {
+      lo = a_lo;
+      hi = a_hi;
+      dilate(active, a_lo, a_hi, cand, lo, hi, kWords > 1 ? 1U : 0U, 0U, 0U);  // along x
+      for (std::size_t m = a_lo; m <= a_hi; ++m) active[m] = 0U;
+      a_lo = lo;
+      a_hi = hi;
+      dilate(cand, lo, hi, active, a_lo, a_hi, kRow, 0U, 0U);  // then y
+      for (std::size_t m = lo; m <= hi; ++m) cand[m] = 0U;
+      lo = a_lo;
+      hi = a_hi;
+      dilate(active, a_lo, a_hi, cand, lo, hi, kPlane, 0U, 0U);  // then z
+    }
+    for (std::size_t m = a_lo; m <= a_hi; ++m) active[m] = 0U;
+  }
+
+  // dst |= src and src shifted by +-s1, +-s2, +-s3 bits (0: none), over
+  // src's mark words [s_lo, s_hi]; [d_lo, d_hi] grows to span what was set.
+  static void dilate(const Word* src, std::size_t s_lo, std::size_t s_hi, Word* dst, std::size_t& d_lo,
+                     std::size_t& d_hi, std::size_t s1, std::size_t s2, std::size_t s3) {
+    const std::size_t shifts[3] = {s1, s2, s3};
+    std::size_t reach = 0;
+    for (const std::size_t sh : shifts)
+      if (sh != 0U && sh / 32U + 1U > reach) reach = sh / 32U + 1U;
+    const std::size_t lo = s_lo > reach ? s_lo - reach : 0U;
+    const std::size_t hi = s_hi + reach < kMarkWords ? s_hi + reach : kMarkWords - 1U;
+    const auto at = [&](std::size_t m, std::size_t back, bool down) -> Word {
+      // Word m of src shifted by `back` words and up (towards higher bits) or down.
+      if (down) return m + back <= s_hi && m + back >= s_lo ? src[m + back] : Word{0};
+      return m >= back && m - back >= s_lo && m - back <= s_hi ? src[m - back] : Word{0};
+    };
+    for (std::size_t m = lo; m <= hi; ++m) {
+      Word v = at(m, 0U, false);
+      for (const std::size_t sh : shifts) {
+        if (sh == 0U) continue;
+        const std::size_t q = sh / 32U;
+        const unsigned r = static_cast<unsigned>(sh % 32U);
+        if (r == 0U) {
+          v |= at(m, q, false) | at(m, q, true);
+        } else {
+          v |= (at(m, q, false) << r) | (at(m, q + 1U, false) >> (32U - r));  // bit j from j - sh
+          v |= (at(m, q, true) >> r) | (at(m, q + 1U, true) << (32U - r));    // bit j from j + sh
         }
+      }
+      dst[m] |= v;
+      if (v != 0U) {
+        if (m < d_lo) d_lo = m;
+        if (m > d_hi) d_hi = m;
       }
     }
   }
