@@ -123,8 +123,12 @@ class GuideWave {
         const int y = static_cast<int>((i / kWords) % static_cast<std::size_t>(Grid::kCapacityY));
         const int z = static_cast<int>(i / (static_cast<std::size_t>(kWords) * Grid::kCapacityY));
         if (y >= extent_.y || z >= extent_.z) continue;  // a row of the capacity outside the extent
+        // A word with no free, unreached cell left cannot change: most words
+        // behind the front are such.
+        const Word open = ~reached(i) & ~grid_->plane().word(i) & (w == last_word_ ? last_mask_ : ~Word{0});
+        if (open == 0U) continue;
         const Word fresh = (moves_ == GuideMoves::kFaces ? face_layer(i, w, y, z, lx, hx)
-                                                         : box_layer(i, w, y, z, lx, hx)) & ~reached(i);
+                                                         : box_layer(i, w, y, z, lx, hx)) & open;
         if (fresh == 0U) continue;
         if ((to & 1U) != 0U) s_->low.word(i) |= fresh;
         if ((to & 2U) != 0U) s_->high.word(i) |= fresh;
