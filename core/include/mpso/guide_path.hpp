@@ -287,36 +287,31 @@ class GuideWave {
 
   // dst |= src and src shifted by +-s1, +-s2, +-s3 bits (0: none), over
   // src's mark words [s_lo, s_hi]; [d_lo, d_hi] grows to span what was set.
+  // Pushed from the non-zero source words, so a sparse wave on a big map
+  // pays for its marks, not for the span between them.
   static void dilate(const Word* src, std::size_t s_lo, std::size_t s_hi, Word* dst, std::size_t& d_lo,
                      std::size_t& d_hi, std::size_t s1, std::size_t s2, std::size_t s3) {
     const std::size_t shifts[3] = {s1, s2, s3};
-    std::size_t reach = 0;
-    for (const std::size_t sh : shifts)
-      if (sh != 0U && sh / 32U + 1U > reach) reach = sh / 32U + 1U;
-    const std::size_t lo = s_lo > reach ? s_lo - reach : 0U;
-    const std::size_t hi = s_hi + reach < kMarkWords ? s_hi + reach : kMarkWords - 1U;
-    const auto at = [&](std::size_t m, std::size_t back, bool down) -> Word {
-      // Word m of src shifted by `back` words and up (towards higher bits) or down.
-      if (down) return m + back <= s_hi && m + back >= s_lo ? src[m + back] : Word{0};
-      return m >= back && m - back >= s_lo && m - back <= s_hi ? src[m - back] : Word{0};
+    const auto put = [&](std::size_t m, Word v) {
+      if (v == 0U || m >= kMarkWords) return;
+      dst[m] |= v;
+      if (m < d_lo) d_lo = m;
+      if (m > d_hi) d_hi = m;
     };
-    for (std::size_t m = lo; m <= hi; ++m) {
-      Word v = at(m, 0U, false);
+    for (std::size_t m = s_lo; m <= s_hi && m < kMarkWords; ++m) {
+      const Word v = src[m];
+      if (v == 0U) continue;
+      put(m, v);
       for (const std::size_t sh : shifts) {
         if (sh == 0U) continue;
         const std::size_t q = sh / 32U;
         const unsigned r = static_cast<unsigned>(sh % 32U);
-        if (r == 0U) {
-          v |= at(m, q, false) | at(m, q, true);
-        } else {
-          v |= (at(m, q, false) << r) | (at(m, q + 1U, false) >> (32U - r));  // bit j from j - sh
-          v |= (at(m, q, true) >> r) | (at(m, q + 1U, true) << (32U - r));    // bit j from j + sh
-        }
-      }
-      dst[m] |= v;
-      if (v != 0U) {
-        if (m < d_lo) d_lo = m;
-        if (m > d_hi) d_hi = m;
+        // Up: bit b of word m lands on bit b + sh; down: on bit b - sh
+        // (bits shifted past either end of the marks are dropped).
+        put(m + q, v << r);
+        if (r != 0U) put(m + q + 1U, v >> (32U - r));
+        if (m >= q) put(m - q, v >> r);
+        if (r != 0U && m >= q + 1U) put(m - q - 1U, v << (32U - r));
       }
     }
   }
