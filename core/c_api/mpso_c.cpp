@@ -61,6 +61,7 @@ mpso::Params to_core(const mpso_params& p) {
   q.guide_after = p.guide_after;
   q.guide_first = p.guide_first != 0U;
   q.guide_diagonal = p.guide_diagonal != 0U;
+  q.swarm_when_guided = p.swarm_when_guided != 0U;
   return q;
 }
 
@@ -84,6 +85,7 @@ void to_c(const mpso::Params& q, mpso_params* p) {
   p->guide_after = q.guide_after;
   p->guide_first = q.guide_first ? 1U : 0U;
   p->guide_diagonal = q.guide_diagonal ? 1U : 0U;
+  p->swarm_when_guided = q.swarm_when_guided ? 1U : 0U;
 }
 
 void fill_progress(const mpso_instance& inst, mpso_progress* out) {

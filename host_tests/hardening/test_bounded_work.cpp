@@ -6,7 +6,9 @@
 //   unit of work     = one fitness evaluation: init or move of one particle, or
 //                      one refinement trial of one gbest waypoint;
 //   step(budget)     <= budget evaluations (step(0) does nothing);
-//   plan()           <= P + I * (P + (p.refine_gbest ? W : 0)) evaluations,
+//   plan()           <= P + I * (P + (p.refine_gbest ? W : 0)) evaluations
+//                      (P + I * W once a guide route made gbest free and
+//                      p.swarm_when_guided is off: no particle moves then),
 //                      + 2 when the guide_after fallback traces its two routes
 //                      (guide_first routes are evaluated as particles: + 0),
 //                      and <= p.max_evaluations when that is not 0;
@@ -108,6 +110,7 @@ TEST_CASE("with guide scratch: the guide routes add at most two evaluations") {
       p.guide_after = 1;
       p.max_iterations = 40;
       p.stop_on_error_factor = seed % 2U == 0U;
+      p.swarm_when_guided = seed <= 2U;  // seed 3: iterations after the guide refine gbest only
       CAPTURE(first);
       CAPTURE(seed);
       const Status s = g_planner.plan(g_grid, {2, 20, 2}, {22, 2, 22}, p, seed, &g_guide);
@@ -115,7 +118,11 @@ TEST_CASE("with guide scratch: the guide routes add at most two evaluations") {
       const mpso::Progress pr = g_planner.progress();
       CHECK(pr.evaluations <= plan_evaluation_bound(p) + (p.guide_first ? 0U : 2U));
       if (!p.stop_on_error_factor) {
-        CHECK(pr.evaluations == plan_evaluation_bound(p) + (p.guide_first ? 0U : 2U));
+        const std::uint64_t refine_only = std::uint64_t{p.particles} + std::uint64_t{p.max_iterations} * p.waypoints;
+        const std::uint64_t expected = !p.guide_first          ? plan_evaluation_bound(p) + 2U
+                                       : p.swarm_when_guided ? plan_evaluation_bound(p)
+                                                             : refine_only;
+        CHECK(pr.evaluations == expected);
         fallbacks += p.guide_first ? 0 : 1;
       }
     }

@@ -25,6 +25,7 @@ struct Params {
   std::uint16_t guide_after;        // iterations without a free path before a guide route is sought (0 = never)
   bool guide_first;                 // trace the guide route before the swarm and start one particle on it
   bool guide_diagonal;              // also trace a wave of all 26 moves: a second route, another particle
+  bool swarm_when_guided;           // particles keep moving once a guide route made gbest collision-free
 };
 
 // Limits enforced by Planner::start; they keep every loop's bound small and visible.
@@ -57,15 +58,21 @@ constexpr Params paper_preset() {
       0,       // guide_after
       false,   // guide_first
       false,   // guide_diagonal
+      true,    // swarm_when_guided
   };
 }
 
 // The project's default: the paper's algorithm plus a straight-line seed
 // particle and local refinement of gbest (string-pulling and pattern moves).
-// When the caller lends scratch memory (Planner::Scratch, three bit planes),
-// two guide routes (guide_path.hpp: a face-move wave and a 26-move wave) are
-// traced first and seed the second and third particles; the first wave also
-// proves an unreachable goal. Without scratch the swarm runs alone.
+// When the caller lends scratch memory (Planner::Scratch: two bit planes and
+// the wave's marks), two guide routes (guide_path.hpp: a face-move wave and a
+// 26-move wave) are traced first and seed the second and third particles; the
+// first wave also proves an unreachable goal. Once a guide route has made
+// gbest collision-free, the iterations refine gbest only: measured on 438
+// generated and Moving AI worlds, the particle moves never changed the
+// result then (README). Stall window 10: on the same worlds no path got more
+// than 0.23 % longer than with 20, at 30 % fewer evaluations. Without scratch
+// the swarm runs alone.
 constexpr Params tuned_preset() {
   Params p = paper_preset();
   p.straight_line_particle = true;
@@ -73,6 +80,8 @@ constexpr Params tuned_preset() {
   p.guide_after = 5;
   p.guide_first = true;
   p.guide_diagonal = true;
+  p.swarm_when_guided = false;
+  p.stall_iterations = 10;
   return p;
 }
 

@@ -404,7 +404,17 @@ class Planner {
       finish(StopReason::kConverged);
       return;
     }
-    if (iteration_ >= params_.max_iterations) finish(StopReason::kIterationLimit);
+    if (iteration_ >= params_.max_iterations) {
+      finish(StopReason::kIterationLimit);
+    } else if (refine_only()) {
+      phase_ = Phase::kRefine;  // no particle moves this iteration
+    }
+  }
+
+  // A guide route seeded the swarm and gbest is collision-free: with
+  // Params::swarm_when_guided off, an iteration is the gbest refinement alone.
+  bool refine_only() const {
+    return !params_.swarm_when_guided && params_.refine_gbest && guide_seeded_ > 0 && gbest_cost_.feasible();
   }
 
   void finish(StopReason why) {

@@ -110,6 +110,7 @@ typedef struct mpso_params {
   uint16_t guide_after;           /* 0 = never */
   uint8_t guide_first;            /* 0 or 1: trace the guide routes before the swarm */
   uint8_t guide_diagonal;         /* 0 or 1: a second route over all 26 moves */
+  uint8_t swarm_when_guided;      /* 0 or 1: particles keep moving once a guide route is collision-free */
 } mpso_params;
 
 typedef struct mpso_progress {
