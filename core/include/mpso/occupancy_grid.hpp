@@ -53,7 +53,8 @@ class OccupancyGrid {
 
   // True for occupied cells and for every cell outside the extent.
   constexpr bool blocked(int x, int y, int z) const {
-    return !contains(x, y, z) || bits_.get(x, y, z);
+    if (!contains(x, y, z)) return true;
+    return bits_.get(x, y, z);
   }
   constexpr bool blocked(const Cell& c) const { return blocked(c.x, c.y, c.z); }
 
