@@ -18,8 +18,8 @@ namespace mpso {
 template <int NX, int NY, int NZ>
 class OccupancyGrid {
   static_assert(NX > 0 && NY > 0 && NZ > 0, "grid capacity must be positive");
-  // The segment test works in 1/256 cell units and forms triple products of
-  // coordinate spans in int64: 8192 cells * 256 = 2^21 per axis keeps them exact.
+  // The segment walk works in 1/256 cell units in int32: 8192 cells * 256 =
+  // 2^21 per axis keeps every crossing-time difference below 2^29 (segment_walk.hpp).
   static_assert(NX <= 8192 && NY <= 8192 && NZ <= 8192, "grid capacity too large for exact segment arithmetic");
 
  public:

@@ -6,49 +6,19 @@
 // done in integer arithmetic on the 1/256 lattice so that segments through
 // faces, edges and corners are decided exactly, never by a rounding error.
 // Coordinates are shifted by half a cell so that cell i spans [256 i, 256 (i+1)];
-// the crossing time of a boundary on axis a is numer_a / |d_a|, and all axes
-// are compared on one scale by multiplying with the other axes' spans.
+// the crossing time of a boundary on axis a is N_a / |d_a|, and two axes are
+// compared by cross-multiplying, in int32 (exact for every segment: the
+// differences stay below 2^29; segment_walk.hpp has the walk, that bound, and
+// how the cells are read).
 #pragma once
 
 #include <cstdint>
 
 #include "mpso/lattice.hpp"
+#include "mpso/segment_walk.hpp"
 #include "mpso/vec3.hpp"
 
 namespace mpso {
-
-namespace detail {
-
-struct AxisWalk {
-  std::int32_t lo;    // cells touched on this axis over the current open stretch
-  std::int32_t hi;
-  std::int32_t step;  // -1, 0, +1
-  std::int64_t time;  // scaled time of the next boundary crossing
-  std::int64_t time_step;
-};
-
-template <class Grid>
-std::uint32_t count_in_box(const Grid& grid, const std::int32_t lo[3], const std::int32_t hi[3],
-                           const bool crossing[3], const std::int32_t before[3],
-                           std::uint32_t found, std::uint32_t stop_after) {
-  for (std::int32_t z = lo[2]; z <= hi[2]; ++z) {
-    for (std::int32_t y = lo[1]; y <= hi[1]; ++y) {
-      for (std::int32_t x = lo[0]; x <= hi[0]; ++x) {
-        // Cells on the side every crossing axis is leaving were counted at the
-        // previous event (or the start point).
-        const std::int32_t c[3] = {x, y, z};
-        bool seen = crossing[0] || crossing[1] || crossing[2];
-        for (int a = 0; a < 3; ++a) seen = seen && (!crossing[a] || c[a] == before[a]);
-        if (!seen && grid.blocked(x, y, z)) {
-          if (++found >= stop_after) return found;
-        }
-      }
-    }
-  }
-  return found;
-}
-
-}  // namespace detail
 
 // Upper bound on the boundary events of one segment on the lattice, for the
 // documentation of bounded work: sum over axes of (|span| / 256 + 1), plus one.
@@ -61,115 +31,25 @@ constexpr std::uint32_t max_segment_events(std::int32_t span_x, std::int32_t spa
 }
 
 // Counts the blocked cells the closed segment a-b touches, stopping once
-// `stop_after` (>= 1) have been found. Zero means the segment is free.
+// `stop_after` (>= 1) have been found: min(distinct blocked cells touched,
+// stop_after), and 1 when an end point is on or beyond a face of the volume
+// (then the segment touches a cell outside the extent). Zero means the segment
+// is free. (stop_after = 0 answers for the start point's cells alone, 0 or 1.)
+//
+// Grids with plane() (OccupancyGrid) are read through their bit plane, others
+// through blocked(x, y, z); both run the same walk and give the same count.
 template <class Grid>
 std::uint32_t count_blocked_cells(const Grid& grid, const LatticePoint& a, const LatticePoint& b,
                                   std::uint32_t stop_after) {
-  constexpr std::int32_t S = kLatticeScale;
-  // Shifted by half a cell in 64 bits: any int32 lattice point is accepted
-  // (and far ones are simply outside) without signed overflow.
-  const std::int64_t q0[3] = {std::int64_t{a.x} + S / 2, std::int64_t{a.y} + S / 2, std::int64_t{a.z} + S / 2};
-  const std::int64_t q1[3] = {std::int64_t{b.x} + S / 2, std::int64_t{b.y} + S / 2, std::int64_t{b.z} + S / 2};
   const Cell extent = grid.extent();
-  const std::int32_t ext[3] = {extent.x, extent.y, extent.z};
-  // Both ends strictly inside the volume, or the segment touches an outside cell.
-  for (int i = 0; i < 3; ++i) {
-    const std::int64_t limit = static_cast<std::int64_t>(ext[i]) * S;
-    if (q0[i] <= 0 || q1[i] <= 0 || q0[i] >= limit || q1[i] >= limit) return 1U;
+  std::uint32_t p0[3], p1[3];  // shifted by half a cell: cell i spans [256 i, 256 (i + 1)]
+  const bool a_inside = detail::shift_inside(extent, a, p0);
+  if (!detail::shift_inside(extent, b, p1) || !a_inside) return 1U;  // touches a cell outside the extent
+  if constexpr (detail::HasPlane<Grid>::value) {
+    return detail::count_on_plane(grid.plane(), a, b, p0, p1, stop_after);
+  } else {
+    return detail::count_segment_cells<detail::GridCells<Grid>>(grid, a, b, p0, p1, stop_after);
   }
-  // Inside the volume every coordinate fits in int32 (capacity <= 8192 cells).
-  const std::int32_t p0[3] = {static_cast<std::int32_t>(q0[0]), static_cast<std::int32_t>(q0[1]),
-                              static_cast<std::int32_t>(q0[2])};
-  const std::int32_t p1[3] = {static_cast<std::int32_t>(q1[0]), static_cast<std::int32_t>(q1[1]),
-                              static_cast<std::int32_t>(q1[2])};
-
-  std::int64_t span[3];
-  for (int i = 0; i < 3; ++i) {
-    const std::int64_t d = static_cast<std::int64_t>(p1[i]) - p0[i];
-    span[i] = d < 0 ? -d : d;
-  }
-  // t = numer_a / span_a for every axis; scale all by the product of the
-  // non-zero spans so the times compare as integers. end_time is t = 1.
-  const std::int64_t fx = span[0] != 0 ? span[0] : 1;
-  const std::int64_t fy = span[1] != 0 ? span[1] : 1;
-  const std::int64_t fz = span[2] != 0 ? span[2] : 1;
-  const std::int64_t other[3] = {fy * fz, fx * fz, fx * fy};
-  const std::int64_t end_time = fx * fy * fz;
-  constexpr std::int64_t kNever = INT64_MAX;
-
-  detail::AxisWalk w[3];
-  for (int i = 0; i < 3; ++i) {
-    const std::int32_t base = p0[i] / S;  // p0 > 0, so this is floor
-    const bool on_boundary = p0[i] % S == 0;
-    w[i].lo = on_boundary ? base - 1 : base;
-    w[i].hi = base;
-    if (p1[i] == p0[i]) {
-      w[i].step = 0;
-      w[i].time = kNever;
-      w[i].time_step = 0;
-      continue;
-    }
-    w[i].step = p1[i] > p0[i] ? 1 : -1;
-    // Cell occupied just after leaving the start point, and the distance to its exit face.
-    const std::int32_t cell = (w[i].step < 0 && on_boundary) ? base - 1 : base;
-    const std::int32_t numer = w[i].step > 0 ? (cell + 1) * S - p0[i] : p0[i] - cell * S;
-    w[i].time = numer * other[i];
-    w[i].time_step = S * other[i];
-  }
-
-  // The start point itself: a point on a face, edge or corner touches 2, 4 or 8 cells.
-  const std::int32_t start_lo[3] = {w[0].lo, w[1].lo, w[2].lo};
-  const std::int32_t start_hi[3] = {w[0].hi, w[1].hi, w[2].hi};
-  const bool none[3] = {false, false, false};
-  std::uint32_t found = detail::count_in_box(grid, start_lo, start_hi, none, start_lo, 0U, stop_after);
-  if (found >= stop_after) return found;
-  // After the start point, a moving axis touches one cell per open stretch.
-  for (int i = 0; i < 3; ++i) {
-    if (w[i].step != 0) {
-      const std::int32_t cell = (w[i].step < 0 && p0[i] % S == 0) ? w[i].hi - 1 : w[i].hi;
-      w[i].lo = w[i].hi = cell;
-    }
-  }
-
-  const std::uint32_t max_events = max_segment_events(p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]);
-  for (std::uint32_t event = 0; event < max_events; ++event) {
-    std::int64_t t = w[0].time;
-    if (w[1].time < t) t = w[1].time;
-    if (w[2].time < t) t = w[2].time;
-    if (t > end_time) break;  // also ends the walk when no axis moves
-    // The common event: one axis crosses a face while the others stay inside
-    // one cell; the only new cell is the one entered.
-    const int crossings = (w[0].time == t ? 1 : 0) + (w[1].time == t ? 1 : 0) + (w[2].time == t ? 1 : 0);
-    const int axis = w[0].time == t ? 0 : (w[1].time == t ? 1 : 2);
-    const int o1 = axis == 0 ? 1 : 0;
-    const int o2 = axis == 2 ? 1 : 2;
-    if (crossings == 1 && w[o1].lo == w[o1].hi && w[o2].lo == w[o2].hi) {
-      w[axis].lo = w[axis].hi = w[axis].lo + w[axis].step;
-      w[axis].time += w[axis].time_step;
-      if (grid.blocked(w[0].lo, w[1].lo, w[2].lo) && ++found >= stop_after) return found;
-      continue;
-    }
-    // Otherwise every axis reaching a boundary at time t: the event point
-    // touches the cells on both sides of it on those axes.
-    bool crossing[3];
-    std::int32_t lo[3], hi[3], before[3];
-    for (int i = 0; i < 3; ++i) {
-      crossing[i] = w[i].time == t;
-      before[i] = w[i].lo;
-      lo[i] = w[i].lo;
-      hi[i] = w[i].hi;
-      if (crossing[i]) {
-        const std::int32_t after = w[i].lo + w[i].step;
-        if (after < lo[i]) lo[i] = after;
-        if (after > hi[i]) hi[i] = after;
-        w[i].lo = w[i].hi = after;
-        w[i].time += w[i].time_step;
-      }
-    }
-    found = detail::count_in_box(grid, lo, hi, crossing, before, found, stop_after);
-    if (found >= stop_after) return found;
-  }
-  return found;
 }
 
 template <class Grid>
@@ -190,21 +70,13 @@ bool segment_free(const Grid& grid, const Vec3& a, const Vec3& b) {
 // corner); it is free when all of them are. Same rule as a zero-length segment.
 template <class Grid>
 bool point_free(const Grid& grid, const LatticePoint& p) {
-  constexpr std::int32_t S = kLatticeScale;
-  const std::int64_t u[3] = {std::int64_t{p.x} + S / 2, std::int64_t{p.y} + S / 2, std::int64_t{p.z} + S / 2};
-  const Cell extent = grid.extent();
-  const std::int64_t ext[3] = {extent.x, extent.y, extent.z};
-  std::int32_t lo[3], hi[3];
-  for (int i = 0; i < 3; ++i) {
-    if (u[i] <= 0 || u[i] >= ext[i] * S) return false;  // on or beyond a face of the volume
-    hi[i] = static_cast<std::int32_t>(u[i] / S);
-    lo[i] = u[i] % S == 0 ? hi[i] - 1 : hi[i];
+  std::uint32_t q[3];
+  if (!detail::shift_inside(grid.extent(), p, q)) return false;  // on or beyond a face of the volume
+  if constexpr (detail::HasPlane<Grid>::value) {
+    return detail::count_point_on_plane(grid.plane(), q, 1U) == 0U;
+  } else {
+    return detail::count_point_cells<detail::GridCells<Grid>>(grid, q, 1U) == 0U;
   }
-  for (std::int32_t z = lo[2]; z <= hi[2]; ++z)
-    for (std::int32_t y = lo[1]; y <= hi[1]; ++y)
-      for (std::int32_t x = lo[0]; x <= hi[0]; ++x)
-        if (grid.blocked(x, y, z)) return false;
-  return true;
 }
 
 template <class Grid>
