@@ -260,7 +260,9 @@ void check_best(const Grid& g, const Planner& pl, const Cell& s, const Cell& d, 
   if (!c.feasible()) return;
   require(reachable, "a feasible path on a world where the goal is unreachable");
   const int n = pl.best_point_count();
-  require(n == pl.params().waypoints + 2, "feasible best path has every waypoint");
+  require(pl.waypoints() >= pl.params().waypoints && pl.waypoints() <= Planner::kMaxWaypoints,
+          "the search's waypoint count is at least Params::waypoints and within the capacity");
+  require(n == pl.waypoints() + 2, "feasible best path has every waypoint");
   require(pl.best_point(0) == mpso::cell_centre(s), "best path starts at the start cell");
   require(pl.best_point(n - 1) == mpso::cell_centre(d), "best path ends at the goal cell");
   float length = 0.0F;
