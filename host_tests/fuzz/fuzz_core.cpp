@@ -330,9 +330,15 @@ void run_planner(Input& in, const Grid& g, Planner& pl) {
 
   // Evaluations a whole plan may take (one per unit of work): initialise every
   // particle, then per iteration move every particle and, with refinement,
-  // try every gbest waypoint once.
-  const std::uint64_t per_iter = static_cast<std::uint64_t>(p.particles) + (p.refine_gbest ? p.waypoints : 0U);
-  const std::uint64_t max_evals = p.particles + static_cast<std::uint64_t>(p.max_iterations) * per_iter + guide_evals;
+  // try every gbest waypoint once. A guide route may raise the waypoint count
+  // (up to the capacity; the bound is checked against the count the search
+  // ended with, which only grows), and the guide_after fallback re-expresses
+  // gbest once per route that raises it (+2).
+  const auto max_evals_for = [&p, guide_evals](int waypoints) {
+    const std::uint64_t per_iter = static_cast<std::uint64_t>(p.particles) + (p.refine_gbest ? static_cast<std::uint64_t>(waypoints) : 0U);
+    const std::uint64_t regrow = waypoints > p.waypoints ? 2U : 0U;
+    return p.particles + static_cast<std::uint64_t>(p.max_iterations) * per_iter + guide_evals + regrow;
+  };
 
   Status r = Status::kRunning;
   std::uint64_t units = 0U;
@@ -346,8 +352,12 @@ void run_planner(Input& in, const Grid& g, Planner& pl) {
     r = pl.step(budget);
     const mpso::Progress after = pl.progress();
     require_valid_status(r);
-    require(r == Status::kRunning || r == Status::kOk || r == Status::kNoPathFound || r == Status::kUnreachable,
-            "step() after a good start returns kRunning, kOk, kNoPathFound or kUnreachable");
+    require(r == Status::kRunning || r == Status::kOk || r == Status::kNoPathFound || r == Status::kUnreachable ||
+                r == Status::kRouteOverCapacity,
+            "step() after a good start returns kRunning, kOk, kNoPathFound, kUnreachable or kRouteOverCapacity");
+    if (r == Status::kRouteOverCapacity) {
+      require(pl.guide_turns() > Planner::kMaxWaypoints, "kRouteOverCapacity without a route over the capacity");
+    }
     if (r == Status::kUnreachable) require(!reachable, "step() claims kUnreachable on a reachable goal");
     require(r == pl.status() && after.status == r, "step() returns status()");
     require(after.evaluations >= before.evaluations, "evaluations never go back");
@@ -364,7 +374,8 @@ void run_planner(Input& in, const Grid& g, Planner& pl) {
                  mpso::status_name(r), fin.evaluations, unsigned{fin.iteration}, fin.best.blocked_cells,
                  static_cast<double>(fin.best.length));
   }
-  require(fin.evaluations <= max_evals, "a plan did more evaluations than its documented bound");
+  require(pl.waypoints() >= p.waypoints && pl.waypoints() <= Planner::kMaxWaypoints, "waypoint count within capacity");
+  require(fin.evaluations <= max_evals_for(pl.waypoints()), "a plan did more evaluations than its documented bound");
   if (p.max_evaluations != 0U) {
     require(fin.evaluations <= p.max_evaluations, "evaluations over max_evaluations");
   }
@@ -372,7 +383,7 @@ void run_planner(Input& in, const Grid& g, Planner& pl) {
     require(pl.best_cost().feasible(), "kOk with an infeasible best path");
     require(fin.stop_reason != mpso::StopReason::kNone, "finished without a stop reason");
   }
-  if (r == Status::kNoPathFound || r == Status::kUnreachable) {
+  if (r == Status::kNoPathFound || r == Status::kUnreachable || r == Status::kRouteOverCapacity) {
     require(!pl.best_cost().feasible(), "a failed search reports a feasible path");
   }
   if (r == Status::kRunning) require(fin.stop_reason == mpso::StopReason::kNone, "running with a stop reason");
