@@ -136,7 +136,7 @@ class Planner {
         case Phase::kRefine:
           ++evaluations_;  // one refinement trial
           refiner_.refine(eval_, gbest_, gbest_cost_, cursor_);
-          if (++cursor_ == n()) finish_iteration_work(true);
+          if (++cursor_ == waypoints()) finish_iteration_work(true);
           break;
         case Phase::kGuide:
           if (!guide_.grow(start_cell_)) finish_guide();
@@ -176,7 +176,7 @@ class Planner {
   // Best path so far: S, the waypoints, D. Before any evaluation it is the
   // straight line's end points only (count 2). Check best_cost().feasible()
   // (or status() == kOk) before flying it.
-  int best_point_count() const { return has_gbest() ? n() + 2 : 2; }
+  int best_point_count() const { return has_gbest() ? waypoints() + 2 : 2; }
   Vec3 best_point(int i) const {
     if (i <= 0) return eval_.start();
     if (i >= best_point_count() - 1) return eval_.goal();
@@ -185,7 +185,7 @@ class Planner {
   PathCost best_cost() const { return gbest_cost_; }
   const Params& params() const { return params_; }
   // The search's waypoint count n (Params::waypoints, or more for a guide route).
-  int waypoints() const { return n(); }
+  int waypoints() const { return eval_.waypoints(); }
   // Most turning points of a guide route traced so far (0 before any): more
   // than kMaxWaypoints means the route did not fit (kRouteOverCapacity).
   int guide_turns() const { return guide_.needed_waypoints(); }
@@ -194,7 +194,6 @@ class Planner {
   enum class Phase : std::uint8_t { kIdle, kInit, kSwarm, kRefine, kGuide, kDone };
 
   bool has_gbest() const { return gbest_cost_.blocked_cells != UINT32_MAX; }
-  int n() const { return eval_.waypoints(); }
 
   static bool finite_in(float v, float lo, float hi) { return v >= lo && v <= hi; }  // false for NaN
 
@@ -229,7 +228,7 @@ class Planner {
 
   void init_particle(int k) {
     Waypoints& x = x_[k];
-    const int n = this->n();
+    const int n = waypoints();
     const Vec3& origin = eval_.start();
     const Vec3& target = eval_.goal();
     if (guide_seeded(k)) {
@@ -261,7 +260,7 @@ class Planner {
   void move_particle(int k) {
     Waypoints& x = x_[k];
     Waypoints& v = v_[k];
-    const int n = this->n();
+    const int n = waypoints();
     const float w = (params_.adaptive_inertia && improved_[k]) ? params_.inertia_improved : params_.inertia;
     const float vmax = params_.max_speed;
     for (int i = 0; i < n; ++i) {
@@ -307,9 +306,9 @@ class Planner {
       for (int i = 0; i < m; ++i) x.col(i) = turns[i];
       route_turns_[pass] = m;
       guide_seeded_ = pass + 1;
-      if (m > n()) eval_.set_waypoints(m);  // every particle gets the room the route needs
+      if (m > waypoints()) eval_.set_waypoints(m);  // every particle gets the room the route needs
     } else {
-      if (m > n()) grow_waypoints(m);
+      if (m > waypoints()) grow_waypoints(m);
       Waypoints guide;
       spread_along(turns, m, guide);
       ++evaluations_;
@@ -325,7 +324,7 @@ class Planner {
     if (before_swarm) return;
     // Restart the swarm around the best route.
     for (int k = 0; k < params_.particles; ++k) {
-      for (int i = 0; i < n(); ++i)
+      for (int i = 0; i < waypoints(); ++i)
         for (int a = 0; a < 3; ++a) x_[k](a, i) = gbest_(a, i) + rng_.uniform(-1.0F, 1.0F);
       settle(x_[k]);
     }
@@ -336,7 +335,7 @@ class Planner {
   // one evaluation), every pbest becomes that path, the new velocity columns
   // start at rest.
   void grow_waypoints(int n) {
-    const int old = this->n();
+    const int old = waypoints();
     Vec3 pts[static_cast<std::size_t>(MaxWaypoints)];
     for (int i = 0; i < old; ++i) pts[i] = gbest_.col(i);
     eval_.set_waypoints(n);
@@ -359,7 +358,7 @@ class Planner {
     pts[count++] = eval_.start();
     for (int i = 0; i < m; ++i) pts[count++] = turns[i];
     pts[count++] = eval_.goal();
-    while (count < n() + 2) {
+    while (count < waypoints() + 2) {
       int longest = 0;
       float best = -1.0F;
       for (int j = 0; j + 1 < count; ++j) {
@@ -375,7 +374,7 @@ class Planner {
       pts[longest + 1] = mid;
       ++count;
     }
-    for (int i = 0; i < n(); ++i) out.col(i) = pts[i + 1];
+    for (int i = 0; i < waypoints(); ++i) out.col(i) = pts[i + 1];
   }
 
   static bool exact_midpoint(const Vec3& a, const Vec3& b) {
@@ -428,7 +427,7 @@ class Planner {
   // particle starts as a path that goes forward rather than a zig-zag.
   void sort_along_route(Waypoints& x) const {
     const Vec3 dir = eval_.goal() - eval_.start();
-    const int n = this->n();
+    const int n = waypoints();
     for (int i = 1; i < n; ++i) {
       const Vec3 key = x.col(i);
       const float kp = along(key, dir);
@@ -447,7 +446,7 @@ class Planner {
 
   // Clamp into the grid, round onto the lattice, repair waypoints in obstacles.
   void settle(Waypoints& x) const {
-    for (int i = 0; i < n(); ++i) {
+    for (int i = 0; i < waypoints(); ++i) {
       Vec3 p = x.col(i);
       eval_.clamp_to_grid(p);
       Evaluator::snap(p);
