@@ -224,8 +224,8 @@ def main():
               "A*/Theta*, state+motion validity calls for OMPL. Memory: *static* = `sizeof(Planner)` plus an exact-fit "
               "bit grid (the whole footprint of the core: no heap); *counted* = peak bytes of the search's own arrays plus "
               "its bit grid; OMPL memory is in the memory table (peak RSS growth of a child process). Times are medians of "
-              "repeats (long runs timed once) on a shared 2-core machine while other engineers were building: "
-              "treat them as ±30%%.\n" % fmt(top_budget, 0))
+              "repeats (long runs timed once) on the 2-core machine of machine.txt; compare ratios, not absolute "
+              "times.\n" % fmt(top_budget, 0))
 
     # headline table
     md.append("## Headline: every planner on every family\n")
@@ -378,10 +378,15 @@ def main():
             if not (m and a and statistics.median(a) > statistics.median(m)):
                 break
             cross = e
-        # With the guide scratch lent, MPSO's static bytes are the grid plus three planes of its size.
-        planner = min(num(r, "mem_bytes") - 4 * math.ceil(int(r["edge"]) ** 3 / 8) for r in sc if r["planner"] == "mpso-tuned")
-        md.append("Memory: MPSO's footprint is the bit grid (edge^3 / 8 bytes), the guide scratch (three planes of the "
-                  "same size) and a constant planner (%s); the grid searches hold per-cell search state for every cell "
+        # With the guide scratch lent, MPSO's static bytes are the grid's bit plane (rows of 32-bit words),
+        # two more planes of labels, two mark bits per row word, and the planner (bench/src/main.cpp).
+        def plane_words(edge):
+            return edge * edge * math.ceil(edge / 32)
+        planner = min(num(r, "mem_bytes") - 3 * 4 * plane_words(int(r["edge"])) - 8 * math.ceil(plane_words(int(r["edge"])) / 32)
+                      for r in sc if r["planner"] == "mpso-tuned")
+        md.append("Memory: MPSO's footprint is the bit grid (edge^2 rows of ceil(edge / 32) 32-bit words), the guide "
+                  "scratch (two planes of the same size plus two bits per row word) and a constant planner (%s); the "
+                  "grid searches hold per-cell search state for every cell "
                   "they touch. %s\n"
                   % (fmt_bytes(planner),
                      "A* needs more memory than MPSO at every measured edge from %s on." % cross if cross is not None
