@@ -31,7 +31,7 @@ const char* cli_usage() {
          "SCENARIO is a JSON scenario or a Moving AI .3dmap (which needs --scen and --index).\n"
          "The tuned preset traces its guide routes on every world; a route with more turning points than\n"
          "--waypoints raises the waypoint count, up to this build's waypoint capacity.\n"
-         "Exit status: 0 path found, 2 bad input, 3 no path (no_path or unreachable).\n";
+         "Exit status: 0 path found, 2 bad input, 3 no path (no_path, unreachable or route_over_capacity).\n";
 }
 
 std::string parse_cli(int argc, char** argv, CliOptions& out) {
