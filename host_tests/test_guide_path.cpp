@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <cstddef>
 #include <cstdint>
 
 #include "mpso/guide_path.hpp"
@@ -13,17 +14,21 @@ namespace {
 // both the bit addressing and the extent edges are exercised.
 using Grid = mpso::OccupancyGrid<13, 11, 9>;
 constexpr int kEx = 12, kEy = 10, kEz = 9;
+// Rows of three words with the extent ending inside the last one: the
+// waves' carries between words and the last word's mask.
+using WideGrid = mpso::OccupancyGrid<70, 6, 5>;
 
 // Reference BFS over the same moves, written the plain way: distances in an
 // array, a queue of cells, the move rule spelled out per neighbour.
+template <class G, int kEx, int kEy, int kEz>
 struct Reference {
-  static constexpr int kCells = kEx * kEy * kEz;
+  static constexpr std::size_t kCells = static_cast<std::size_t>(kEx) * kEy * kEz;
   int dist[kCells];
   int queue[kCells];
   static int at(int x, int y, int z) { return (z * kEy + y) * kEx + x; }
 
   // A move is allowed when every cell of its bounding box is free.
-  static bool move_free(const Grid& g, const mpso::Cell& c, int dx, int dy, int dz) {
+  static bool move_free(const G& g, const mpso::Cell& c, int dx, int dy, int dz) {
     for (int x = 0; x <= (dx != 0 ? 1 : 0); ++x)
       for (int y = 0; y <= (dy != 0 ? 1 : 0); ++y)
         for (int z = 0; z <= (dz != 0 ? 1 : 0); ++z)
@@ -31,7 +36,7 @@ struct Reference {
     return true;
   }
 
-  int distance(const Grid& g, const mpso::Cell& from, const mpso::Cell& to, bool all_moves) {
+  int distance(const G& g, const mpso::Cell& from, const mpso::Cell& to, bool all_moves) {
     for (int& d : dist) d = -1;
     int head = 0, tail = 0;
     dist[at(from.x, from.y, from.z)] = 0;
@@ -54,20 +59,29 @@ struct Reference {
   }
 };
 
-void random_world(Grid& g, mpso::Xorshift32& rng, float density) {
-  REQUIRE(g.reset(kEx, kEy, kEz) == mpso::Status::kOk);
-  for (int z = 0; z < kEz; ++z)
-    for (int y = 0; y < kEy; ++y)
-      for (int x = 0; x < kEx; ++x)
+template <class G>
+void random_world(G& g, mpso::Xorshift32& rng, float density, const mpso::Cell& extent) {
+  REQUIRE(g.reset(extent.x, extent.y, extent.z) == mpso::Status::kOk);
+  for (int z = 0; z < extent.z; ++z)
+    for (int y = 0; y < extent.y; ++y)
+      for (int x = 0; x < extent.x; ++x)
         if (rng.uniform() < density) g.set(x, y, z);
 }
+void random_world(Grid& g, mpso::Xorshift32& rng, float density) { random_world(g, rng, density, {kEx, kEy, kEz}); }
 
-mpso::Cell random_free_cell(const Grid& g, mpso::Xorshift32& rng) {
-  for (;;) {
-    const mpso::Cell c{static_cast<int>(rng.next_u32() % kEx), static_cast<int>(rng.next_u32() % kEy),
-                       static_cast<int>(rng.next_u32() % kEz)};
+// A free cell of the extent, drawn at random (bounded: the worlds are at most
+// 70 % blocked, so 10,000 draws all landing on obstacles means a broken world).
+template <class G>
+mpso::Cell random_free_cell(const G& g, mpso::Xorshift32& rng) {
+  const mpso::Cell e = g.extent();
+  for (int tries = 0; tries < 10000; ++tries) {
+    const mpso::Cell c{static_cast<int>(rng.next_u32() % static_cast<std::uint32_t>(e.x)),
+                       static_cast<int>(rng.next_u32() % static_cast<std::uint32_t>(e.y)),
+                       static_cast<int>(rng.next_u32() % static_cast<std::uint32_t>(e.z))};
     if (!g.blocked(c)) return c;
   }
+  FAIL("no free cell found in 10,000 draws");
+  return mpso::Cell{0, 0, 0};
 }
 
 bool free_for_validator(const Grid& g, const mpso::Vec3& a, const mpso::Vec3& b) {
@@ -78,7 +92,11 @@ bool free_for_validator(const Grid& g, const mpso::Vec3& a, const mpso::Vec3& b)
 
 Grid g_grid;
 mpso::GuideScratch<Grid> g_scratch;
-Reference g_reference;
+Reference<Grid, kEx, kEy, kEz> g_reference;
+constexpr int kWideEx = 67, kWideEy = 6, kWideEz = 5;
+WideGrid g_wide;
+mpso::GuideScratch<WideGrid> g_wide_scratch;
+Reference<WideGrid, kWideEx, kWideEy, kWideEz> g_wide_reference;
 
 }  // namespace
 
@@ -117,6 +135,42 @@ TEST_CASE("guide wave: distances and reachability match a plain BFS, both kinds 
   CHECK(reached > 10);
   CHECK(unreached > 3);
   CHECK(differ > 10);
+}
+
+TEST_CASE("guide wave on rows of three words: distances match a plain BFS, both kinds of move") {
+  mpso::Xorshift32 rng(4242U);
+  mpso::GuideWave<WideGrid> wave;
+  int reached = 0, across_words = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    random_world(g_wide, rng, trial % 4 == 0 ? 0.55F : 0.2F, {kWideEx, kWideEy, kWideEz});
+    const mpso::Cell start = random_free_cell(g_wide, rng);
+    const mpso::Cell goal = random_free_cell(g_wide, rng);
+    across_words += start.x / 32 != goal.x / 32 ? 1 : 0;
+    for (int kind = 0; kind < 2; ++kind) {
+      const bool all = kind == 1;
+      const int expected = g_wide_reference.distance(g_wide, goal, start, all);
+      wave.begin(g_wide, goal, g_wide_scratch, all ? mpso::GuideMoves::kAll : mpso::GuideMoves::kFaces);
+      while (wave.grow(start)) {
+      }
+      CAPTURE(trial);
+      CAPTURE(kind);
+      REQUIRE(wave.reached_start() == (expected >= 0));
+      if (expected >= 0) {
+        CHECK(wave.layers() == static_cast<std::uint32_t>(expected));
+        ++reached;
+      }
+      // No label outside the extent: the cells x >= 67 of a row's last word read as free bits.
+      std::uint32_t outside = 0U;
+      for (int z = 0; z < kWideEz; ++z)
+        for (int y = 0; y < kWideEy; ++y) {
+          const std::size_t last = WideGrid::Plane::row_word(y, z) + 2U;
+          outside |= (g_wide_scratch.low.word(last) | g_wide_scratch.high.word(last)) & ~((1U << (kWideEx - 64)) - 1U);
+        }
+      CHECK(outside == 0U);
+    }
+  }
+  CHECK(reached > 40);
+  CHECK(across_words > 15);
 }
 
 TEST_CASE("guide route: turning points give a free path when they fit, and stay inside the capacity") {

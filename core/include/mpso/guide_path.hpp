@@ -180,7 +180,8 @@ class GuideWave {
   static Word up(const Word v[3]) { return (v[1] << 1U) | (v[0] >> kTop); }
   static Word down(const Word v[3]) { return (v[1] >> 1U) | (v[2] << kTop); }
 
-  // Face moves: free cells next to a labelled cell along x, y or z.
+  // Face moves: the cells next to a labelled cell along x, y or z (the
+  // caller keeps the free, unreached ones of the extent).
   Word face_layer(std::size_t i, int w, int y, int z, Word lx, Word hx) const {
     constexpr std::size_t kRow = kWords;
     constexpr std::size_t kPlane = kRow * static_cast<std::size_t>(Grid::kCapacityY);
@@ -195,7 +196,7 @@ class GuideWave {
     if (y + 1 < extent_.y) near |= last(i + kRow);
     if (z > 0) near |= last(i - kPlane);
     if (z + 1 < extent_.z) near |= last(i + kPlane);
-    return near & ~grid_->plane().word(i) & (w == last_word_ ? last_mask_ : ~Word{0});
+    return near;
   }
 
   // All 26 moves with a free bounding box. For a move (dx, dy, dz) into row
@@ -203,8 +204,9 @@ class GuideWave {
   // (y - dy, z), (y, z - dz), s}; with A = the cells free in every row of R,
   // the move lands on bit x exactly when A holds x and x - dx and s is
   // labelled at x - dx. Over the three dx at once: A & spread_x(F_s & A).
-  // Rows and words outside the extent read as 0 (labels are only ever set on
-  // free cells inside it, so only occupancy needs the last word's mask).
+  // Rows and words outside the extent read as 0; the cells of a row's last
+  // word beyond the extent read as free but carry no label, and the caller
+  // masks the result to the extent (`open` in grow()).
   Word box_layer(std::size_t i, int w, int y, int z, Word lx, Word hx) const {
     constexpr std::ptrdiff_t kRow = kWords;
     constexpr std::ptrdiff_t kPlane = kRow * Grid::kCapacityY;
@@ -225,7 +227,7 @@ class GuideWave {
             continue;
           }
           const auto j = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + row + (k - 1));
-          fr[dz][dy][k] = ~grid_->plane().word(j) & (w + k - 1 == last_word_ ? last_mask_ : ~Word{0});
+          fr[dz][dy][k] = ~grid_->plane().word(j);
           la[dz][dy][k] = (s_->low.word(j) ^ lx) & (s_->high.word(j) ^ hx);
         }
       }
