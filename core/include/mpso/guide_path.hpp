@@ -22,8 +22,9 @@
 // words the last layer labelled cells in ("active"); a layer marks their
 // neighbouring words (same row +-1 word, the rows around) as candidates and
 // computes each candidate once. So a layer costs in proportion to the words
-// its cells touch, not to the grid: a wave over a Moving AI map of 89 M cells
-// visits each of its 2.8 M words a few times.
+// its cells touch, not to the grid. A word is computed in every layer whose
+// front passes through it: once when the front travels along y or z (all 32
+// cells at a time), up to 32 times when it travels along x (one cell a layer).
 //
 // Memory: the caller's GuideScratch, two bit planes of the grid's capacity
 // plus two bits per row word (1/16 of a plane). Work: begin() clears them;
