@@ -70,7 +70,6 @@ class Planner {
     gbest_cost_ = PathCost{UINT32_MAX, 0.0F};  // a refused start leaves no path behind
     const Status s = validate(grid, start_cell, goal_cell, params);
     if (s != Status::kOk) return s;
-    grid_ = &grid;
     params_ = params;
     rng_ = Xorshift32(seed);
     guide_.reset(scratch);
@@ -103,7 +102,7 @@ class Planner {
     for (int& c : route_turns_) c = 0;
     phase_ = Phase::kInit;
     if (guide_.available() && params_.guide_first) {
-      guide_.begin(*grid_, goal_cell_, 0);
+      guide_.begin(eval_.grid(), goal_cell_, 0);
       phase_ = Phase::kGuide;
     }
     return Status::kOk;
@@ -317,7 +316,7 @@ class Planner {
     // The face wave's and the diagonal wave's routes often go different ways
     // round a building; the swarm keeps whichever is shorter.
     if (pass == 0 && params_.guide_diagonal && (!before_swarm || params_.particles > 2)) {
-      guide_.begin(*grid_, goal_cell_, 1);
+      guide_.begin(eval_.grid(), goal_cell_, 1);
       phase_ = Phase::kGuide;
       return;
     }
@@ -391,7 +390,7 @@ class Planner {
       stall_reference_ = -1.0F;  // the error factor only measures progress of free paths
       stall_since_ = iteration_;
       if (guide_.available() && params_.guide_after != 0U && !guide_.tried() && iteration_ >= params_.guide_after) {
-        guide_.begin(*grid_, goal_cell_, 0);
+        guide_.begin(eval_.grid(), goal_cell_, 0);
         phase_ = Phase::kGuide;
         return;
       }
@@ -450,7 +449,7 @@ class Planner {
       Vec3 p = x.col(i);
       eval_.clamp_to_grid(p);
       Evaluator::snap(p);
-      if (params_.repair_radius > 0U && !point_free(*grid_, p)) repair(p);
+      if (params_.repair_radius > 0U && !point_free(eval_.grid(), p)) repair(p);
       x.col(i) = p;
     }
   }
@@ -470,7 +469,7 @@ class Planner {
           // Inside the shell's y/z faces every x is on the shell; elsewhere only x = -r and x = r.
           for (int dx = -r; dx <= r; dx += (dy == -r || dy == r || dz == -r || dz == r) ? 1 : 2 * r) {
             const Cell q{c.x + dx, c.y + dy, c.z + dz};
-            if (grid_->blocked(q)) continue;
+            if (eval_.grid().blocked(q)) continue;
             const float ex = static_cast<float>(q.x) - p.x();
             const float ey = static_cast<float>(q.y) - p.y();
             const float ez = static_cast<float>(q.z) - p.z();
@@ -501,7 +500,6 @@ class Planner {
     }
   }
 
-  const Grid* grid_ = nullptr;
   GuideSeeder<Grid, MaxWaypoints> guide_{};
   Cell start_cell_{0, 0, 0};
   Cell goal_cell_{0, 0, 0};
