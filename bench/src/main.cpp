@@ -31,6 +31,7 @@
 #include "mpso/mpso.hpp"
 #include "mpso_bench/grid_search.hpp"
 #include "mpso_bench/world.hpp"
+#include "mpso_host/capacities.hpp"
 #include "mpso_host/scenario.hpp"
 #include "mpso_host/worldgen.hpp"
 #if MPSO_BENCH_HAVE_OMPL
@@ -528,32 +529,23 @@ void run_world(const World& w, const mb::BitGrid& bg, const G& cg, const Config&
   }
 }
 
-// Core grids of fixed capacity, in static storage; a world uses the smallest that fits.
-using G32 = mpso::OccupancyGrid<32, 32, 32>;
-using G64 = mpso::OccupancyGrid<64, 64, 64>;
-using G128 = mpso::OccupancyGrid<128, 128, 128>;
-using G256 = mpso::OccupancyGrid<256, 256, 256>;
-using GA1 = mpso::OccupancyGrid<896, 390, 255>;
-
-template <class G>
-G& core_grid() {
-  static G g;
+// Core grids of the tools' capacities (mpso_host/capacities.hpp), in static
+// storage; a world uses the smallest that fits, as in mpso-plan.
+template <class Shape>
+mpso::OccupancyGrid<Shape::x, Shape::y, Shape::z>& core_grid() {
+  static mpso::OccupancyGrid<Shape::x, Shape::y, Shape::z> g;
   return g;
 }
 
 bool run_any(const World& w, const Config& cfg, std::uint32_t seed, const WorldPlan& plan) {
   mb::BitGrid bg;
   if (mpso_host::fill_grid(w.scenario, bg) != mpso::Status::kOk) return false;
-  const int m = std::max({w.scenario.extent[0], w.scenario.extent[1], w.scenario.extent[2]});
   bool filled = false;
-  const auto go = [&](auto& cg) {
+  (void)mpso_host::with_smallest_capacity(w.scenario, [&](auto shape) {
+    auto& cg = core_grid<decltype(shape)>();
     filled = mpso_host::fill_grid(w.scenario, cg) == mpso::Status::kOk;
     if (filled) run_world(w, bg, cg, cfg, seed, plan);
-  };
-  if (m <= 32) go(core_grid<G32>());
-  else if (m <= 64) go(core_grid<G64>());
-  else if (m <= 128) go(core_grid<G128>());
-  else go(core_grid<G256>());
+  });
   return filled;
 }
 
@@ -590,7 +582,7 @@ int parse_command_line(int argc, char** argv, Config& cfg) {
                       "OMPL planners run raw and simplified (\"+simplify\": solve() for F of each budget, default "
                       "%.2f, then OMPL's PathSimplifier for the rest of the same budget).\n",
                       kPlanShare);
-  app.footer(share);
+  app.footer(mpso_host::capacity_help_line() + share);
   std::vector<std::string> families;
   for (const char* f : kFamilies) families.emplace_back(f);
   const auto count = [](long long hi) { return cli::Integer(0, hi); };
@@ -822,26 +814,32 @@ int main(int argc, char** argv) {
     g_bar.tick(j.w.scenario.name);
   }
   if (!picked.empty()) {
+    // The map's cells stay in the grids; each World carries start/goal only.
     mb::BitGrid bg;
-    GA1& cg = core_grid<GA1>();
-    if (mpso_host::fill_grid(a1, bg) != mpso::Status::kOk || mpso_host::fill_grid(a1, cg) != mpso::Status::kOk) {
-      std::fprintf(stderr, "the Moving AI map does not fit its grid\n");
+    bool filled = false;
+    (void)mpso_host::with_smallest_capacity(a1, [&](auto shape) {
+      auto& cg = core_grid<decltype(shape)>();
+      filled = mpso_host::fill_grid(a1, bg) == mpso::Status::kOk && mpso_host::fill_grid(a1, cg) == mpso::Status::kOk;
+      for (std::size_t k = 0; filled && k < picked.size(); ++k) {
+        const std::size_t i = picked[k];
+        World w;
+        w.family = "movingai";
+        w.scenario.name = "A1-" + std::to_string(i);
+        w.scenario.extent[0] = a1.extent[0];
+        w.scenario.extent[1] = a1.extent[1];
+        w.scenario.extent[2] = a1.extent[2];
+        w.scenario.start = rows[i].start;
+        w.scenario.goal = rows[i].goal;
+        w.listed_optimum = rows[i].optimal;
+        WorldPlan p;
+        p.memory = k == 0;
+        run_world(w, bg, cg, cfg, static_cast<std::uint32_t>(i + 1), p);
+        g_bar.tick(w.scenario.name);
+      }
+    });
+    if (!filled) {
+      std::fprintf(stderr, "the Moving AI map does not fit the tools' grids (%s)\n", mpso_host::capacity_list().c_str());
       return 1;
-    }
-    for (const std::size_t i : picked) {
-      World w;  // the map's cells stay in the grids; this carries start/goal only
-      w.family = "movingai";
-      w.scenario.name = "A1-" + std::to_string(i);
-      w.scenario.extent[0] = a1.extent[0];
-      w.scenario.extent[1] = a1.extent[1];
-      w.scenario.extent[2] = a1.extent[2];
-      w.scenario.start = rows[i].start;
-      w.scenario.goal = rows[i].goal;
-      w.listed_optimum = rows[i].optimal;
-      WorldPlan p;
-      p.memory = i == picked.front();
-      run_world(w, bg, cg, cfg, static_cast<std::uint32_t>(i + 1), p);
-      g_bar.tick(w.scenario.name);
     }
   }
   std::fprintf(stderr, "wrote %s/{runs,anytime,memory}.csv; %d violations\n", cfg.out.c_str(), g_violations);

@@ -43,6 +43,11 @@ if(NOT CMAKE_CROSSCOMPILING)
   add_test(NAME bench_cli_no_progress_off_terminal
     COMMAND bash -c "rm -rf \"$1\" && \"$0\" --quick --families paper --no-ompl --out \"$1/it's here\" 2> \"$1.err\" && test -s \"$1/it's here/runs.csv\" && ! grep -q $'\\r' \"$1.err\""
             ${MPSO_BENCH_EXE} ${CMAKE_CURRENT_BINARY_DIR}/cli-out)
-  set_tests_properties(bench_cli_help bench_cli_version bench_cli_bad_count bench_cli_bad_family bench_cli_bad_sizes
+  # One capacity table (mpso_host/capacities.hpp) drives both tools: their
+  # --help lines about it are the same, and a bench world runs on it.
+  add_test(NAME bench_same_capacities_as_plan
+    COMMAND bash -c "a=$(\"$0\" --help | grep '^Grid capacities') && b=$(\"$1\" --help | grep '^Grid capacities') && echo \"$a\" && test -n \"$a\" && test \"$a\" = \"$b\""
+            ${MPSO_BENCH_EXE} $<TARGET_FILE:mpso-plan>)
+  set_tests_properties(bench_same_capacities_as_plan bench_cli_help bench_cli_version bench_cli_bad_count bench_cli_bad_family bench_cli_bad_sizes
     bench_cli_unknown_option bench_cli_no_progress_off_terminal PROPERTIES LABELS bench)
 endif()

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "cli_support.hpp"
+#include "mpso_host/capacities.hpp"
 #include "mpso/params.hpp"
 
 namespace mpso_host {
@@ -128,7 +129,7 @@ std::string parse_cli(int argc, char** argv, CliOptions& out) {
   CLI::App app{"mpso-plan: plans a collision-free, short 3D flight path through a grid world (MPSO)", "mpso-plan"};
   app.set_version_flag("--version", cli::version_line("mpso-plan"), "Print the version and exit");
   app.set_help_flag("-h,--help", "Print this help and exit");
-  app.footer(kPlanFooter);
+  app.footer(mpso_host::capacity_help_line() + kPlanFooter);
   app.add_option("SCENARIO", out.map.path, "the world to plan in (see below)")->type_name("FILE|-")->required();
 
   const char* planner = "Planner";

@@ -7,13 +7,12 @@
 // far beyond any stack, and a fixed set of sizes is what a target would have.
 #pragma once
 
-#include <algorithm>
 #include <chrono>
-#include <iterator>
 #include <cstdint>
 #include <string>
 
 #include "mpso/mpso.hpp"
+#include "mpso_host/capacities.hpp"
 #include "mpso_host/result.hpp"
 #include "mpso_host/scenario.hpp"
 
@@ -165,37 +164,12 @@ RunOutcome run_on(const RunRequest& req) {
   return out;
 }
 
-// The compiled capacities, smallest (by cell count) first: cubes, wide flat
-// grids for maps (512 x 512 and 1024 x 1024 metres-wide areas at 64 cells of
-// height), and the Moving AI A1 map. Each has its own static workspace; only
-// the pages a run touches are ever committed.
-struct Capacity {
-  int x, y, z;
-  RunOutcome (*run)(const RunRequest&);
-};
-inline constexpr Capacity kCapacities[] = {
-    {25, 25, 25, &run_on<25, 25, 25>},      {64, 64, 64, &run_on<64, 64, 64>},
-    {128, 128, 128, &run_on<128, 128, 128>}, {256, 256, 256, &run_on<256, 256, 256>},
-    {512, 512, 64, &run_on<512, 512, 64>},   {1024, 1024, 64, &run_on<1024, 1024, 64>},
-    {896, 390, 255, &run_on<896, 390, 255>}};
-
-// "25x25x25, 64x64x64, ...": the capacities for messages and --help.
-inline std::string capacity_list() {
-  std::string s;
-  for (const Capacity& c : kCapacities) {
-    if (!s.empty()) s += ", ";
-    s += std::to_string(c.x) + "x" + std::to_string(c.y) + "x" + std::to_string(c.z);
-  }
-  return s;
-}
-
-// Runs on the first capacity that holds the scenario. False when none does.
+// Runs on the first capacity (mpso_host/capacities.hpp) that holds the
+// scenario. False when none does.
 inline bool run_smallest(const RunRequest& req, RunOutcome& out) {
-  const Capacity* c = std::find_if(std::begin(kCapacities), std::end(kCapacities),
-                                   [&req](const Capacity& k) { return fits(*req.scenario, k.x, k.y, k.z); });
-  if (c == std::end(kCapacities)) return false;
-  out = c->run(req);
-  return true;
+  return with_smallest_capacity(*req.scenario, [&](auto shape) {
+    out = run_on<decltype(shape)::x, decltype(shape)::y, decltype(shape)::z>(req);
+  });
 }
 
 }  // namespace mpso_host
