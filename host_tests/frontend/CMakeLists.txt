@@ -391,3 +391,7 @@ add_test(NAME schema_result_octomap COMMAND ${SCHEMA_CHECK} results ${RESULT_SCH
   -- ${PLAN} ${OCT}/small.bt ${SG} --json)
 file(GLOB schema_result_files CONFIGURE_DEPENDS ${DATA}/result_*.json)
 add_test(NAME schema_result_validator_data COMMAND ${SCHEMA_CHECK} files ${RESULT_SCHEMA} -- ${schema_result_files})
+
+# --- issue 12: hostile input and failing outputs ------------------------------
+include(${CMAKE_CURRENT_SOURCE_DIR}/hostile_input.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/hostile_output.cmake)
