@@ -8,7 +8,7 @@ using Planner = mpso::Planner<Grid, 10, 8>;
 extern "C" int mpso_freestanding_check(unsigned seed);
 
 static Grid g_grid;
-static Grid g_scratch;
+static mpso::ReachScratch<Grid> g_scratch;
 static Planner g_planner;
 
 extern "C" int mpso_freestanding_check(unsigned seed) {

@@ -17,7 +17,8 @@ namespace {
 using Grid = mpso::OccupancyGrid<64, 64, 64>;
 
 mpso::Status reachability(const mpso_host::Scenario& s) {
-  static Grid grid, scratch;
+  static Grid grid;
+  static mpso::ReachScratch<Grid> scratch;
   if (mpso_host::fill_grid(s, grid) != mpso::Status::kOk) return mpso::Status::kInvalidExtent;
   return mpso::check_reachable(grid, s.start, s.goal, scratch);
 }

@@ -5,6 +5,7 @@ add_executable(mpso_hardening_tests
   ${PROJECT_SOURCE_DIR}/host_tests/main.cpp
   instantiate_core.cpp
   test_bounded_work.cpp
+  test_linear_work.cpp
   test_stack.cpp)
 target_include_directories(mpso_hardening_tests PRIVATE ${PROJECT_SOURCE_DIR}/host_tests)
 target_link_libraries(mpso_hardening_tests PRIVATE mpso::core mpso::warnings doctest::doctest Threads::Threads)

@@ -23,11 +23,12 @@ template bool segment_free<HardeningGrid>(const HardeningGrid&, const LatticePoi
 template bool segment_free<HardeningGrid>(const HardeningGrid&, const Vec3&, const Vec3&);
 template bool point_free<HardeningGrid>(const HardeningGrid&, const Vec3&);
 template PathCost segment_cost<HardeningGrid>(const HardeningGrid&, const Vec3&, const Vec3&, std::uint32_t);
-template Status check_reachable<HardeningGrid>(const HardeningGrid&, const Cell&, const Cell&, HardeningGrid&);
+template Status check_reachable<HardeningGrid>(const HardeningGrid&, const Cell&, const Cell&,
+                                              ReachScratch<HardeningGrid>&, std::uint64_t*);
 template Status load_environment<HardeningGrid>(const EnvironmentSpec&, HardeningGrid&);
 template std::uint32_t count_blocked_cells<HardeningOddGrid>(const HardeningOddGrid&, const LatticePoint&,
                                                              const LatticePoint&, std::uint32_t);
 template Status check_reachable<HardeningOddGrid>(const HardeningOddGrid&, const Cell&, const Cell&,
-                                                  HardeningOddGrid&);
+                                                  ReachScratch<HardeningOddGrid>&, std::uint64_t*);
 
 }  // namespace mpso

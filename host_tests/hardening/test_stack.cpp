@@ -52,11 +52,11 @@ using LargeGrid = mpso::OccupancyGrid<64, 64, 64>;
 using LargePlanner = mpso::Planner<LargeGrid, 32, 64>;
 
 PaperGrid g_paper_grid;
-PaperGrid g_paper_scratch;
+mpso::ReachScratch<PaperGrid> g_paper_scratch;
 PaperPlanner g_paper_planner;
 PaperPlanner::Scratch g_paper_guide;
 LargeGrid g_large_grid;
-LargeGrid g_large_scratch;
+mpso::ReachScratch<LargeGrid> g_large_scratch;
 LargePlanner g_large_planner;
 LargePlanner::Scratch g_large_guide;
 int g_sink = 0;  // results, so nothing is optimised away
@@ -92,7 +92,7 @@ std::size_t painted_depth(void (*job)()) {
 void empty_job() { g_sink = g_sink + 1; }
 
 template <class Grid, class Planner>
-void full_plans(Grid& grid, Grid& scratch, Planner& planner, typename Planner::Scratch& guide, std::uint32_t seeds,
+void full_plans(Grid& grid, mpso::ReachScratch<Grid>& scratch, Planner& planner, typename Planner::Scratch& guide, std::uint32_t seeds,
                 std::uint16_t iterations) {
   for (const mpso::EnvironmentSpec* env : {&mpso::kPaperEnv1, &mpso::kPaperEnv2}) {
     for (int pi = 0; pi < 3; ++pi) {

@@ -11,7 +11,7 @@ extern "C" int mpso_stack_root(unsigned seed);
 
 namespace {
 StackGrid g_grid;
-StackGrid g_scratch;
+mpso::ReachScratch<StackGrid> g_scratch;
 StackPlanner g_planner;
 StackPlanner::Scratch g_guide;
 }  // namespace

@@ -21,18 +21,39 @@
 // Only words near the last layer are computed: a bit per row word marks the
 // words the last layer labelled cells in ("active"); a layer marks their
 // neighbouring words (same row +-1 word, the rows around) as candidates and
-// computes each candidate once. So a layer costs in proportion to the words
-// its cells touch, not to the grid. A word is computed in every layer whose
-// front passes through it: once when the front travels along y or z (all 32
-// cells at a time), up to 32 times when it travels along x (one cell a layer).
+// computes each candidate once. Lists of the mark words that are not 0 (one
+// for the active marks, one for the candidates) lead every loop of a layer,
+// so a layer never scans the span between its words: two fronts at the two
+// ends of the grid cost what their words cost. A word is computed in every
+// layer whose front passes through it: once when the front travels along y
+// or z (all 32 cells at a time), up to 32 times when it travels along x (one
+// cell a layer); each of its cells is labelled once, so it is active in at
+// most 32 layers.
 //
 // Memory: the caller's GuideScratch, two bit planes of the grid's capacity
-// plus two bits per row word (1/16 of a plane). Work: begin() clears them;
-// each grow() (one layer, one unit of work) computes at most 27 candidate
-// words per active word (7 for a face wave), each from the label and
-// occupancy words of the 3x3 rows around it, and scans the bit range the
-// active and candidate words span. A wave needs as many layers as the
-// start's distance from the goal.
+// plus two bits per row word (1/16 of a plane) and the two lists, one index
+// per mark word each (16 bits up to 2^21 row words, 256^3 included: 1/32 of
+// a plane for both lists; else 32 bits, 1/16).
+//
+// Work (A = the words the last layer labelled cells in, E = the extent's row
+// words): begin() clears the scratch (the capacity's two planes and marks).
+// One grow() (one layer, one unit of work) visits at most 15 A mark and row
+// words for a face wave (A active mark words, 7 A candidate marks, 7 A
+// candidate words computed from the label and occupancy words of the rows
+// around them), 67 A for 26 moves (A + 3 A + 9 A through the three
+// separable dilations, 27 A candidate marks, 27 A words computed): work()
+// counts them. A whole wave: the sum of A over its layers is at most 32 E,
+// so at most 480 E visits (faces) or 2,144 E (26 moves), whatever the
+// world's shape; as many layers as the start's distance from the goal.
+//
+// The route (trace_step()): one step per call, each a downhill choice (26
+// cells and labels read) and one line-of-sight check from the anchor (at most
+// 8 (ex + ey + ez + 5) cells read, segment_walk.hpp), so one call reads at
+// most 26 + 8 (ex + ey + ez + 5) cells. A route of D steps (D = layers()) is
+// walked once when its turns fit the caller's capacity, twice when they do
+// not (the second walk spreads the kept turns): at most 2 (D + 1) calls, so
+// at most 2 (D + 1) (26 + 8 (ex + ey + ez + 5)) cells for a whole trace, D
+// at most the free cells (a line-of-sight check is as long as its leg).
 #pragma once
 
 #include <cstddef>
@@ -47,19 +68,56 @@
 #include "mpso/vec3.hpp"
 
 namespace mpso {
+namespace guide_detail {
+template <bool Small>
+struct MarkIndex {
+  using Type = std::uint32_t;
+};
+template <>
+struct MarkIndex<true> {
+  using Type = std::uint16_t;
+};
+}  // namespace guide_detail
+}  // namespace mpso
+
+namespace mpso {
 
 // Label bit planes in the grid's layout: label = low + 2 high; 0 = not
 // reached, 1..3 = (distance mod 3) + 1. Then one bit per row word of the
 // plane: `active` (the last layer labelled a cell in it) and `candidate`
-// (the next layer computes it).
+// (the next layer computes it), and for each the list of its mark words
+// that are not 0 (in no order: a layer's result does not depend on it).
 template <class Grid>
 struct GuideScratch {
   using Word = typename Grid::Plane::Word;
   static constexpr std::size_t kMarkWords = (Grid::Plane::kWordCount + 31U) / 32U;
+  using MarkIndex = typename guide_detail::MarkIndex<(kMarkWords <= 65536U)>::Type;
   typename Grid::Plane low{};
   typename Grid::Plane high{};
   Word active[kMarkWords]{};
   Word candidate[kMarkWords]{};
+  MarkIndex active_list[kMarkWords]{};
+  MarkIndex candidate_list[kMarkWords]{};
+};
+
+// Where a route trace stands (GuideWave::trace_step), kept by the caller so
+// that the walk can be cut into units of work. All zero bits by default (a
+// static planner stays in .bss); begin_trace() sets it up.
+struct GuideTrace {
+  Cell start{0, 0, 0};
+  Cell goal{0, 0, 0};
+  Cell anchor{0, 0, 0};
+  Cell here{0, 0, 0};
+  Cell visible{0, 0, 0};
+  std::uint32_t steps = 0;
+  int seen = 0;
+  int stored = 0;
+  int turns = 0;   // in the second (spreading) walk: the route's turns
+  int total = 0;   // when done: the route's turns, or -1 (the walk lost the wave)
+  int points = 0;  // when done: the turning points stored, or -1
+  bool count_only = false;
+  bool second_walk = false;
+  bool done = false;
 };
 
 enum class GuideMoves : std::uint8_t { kFaces, kAll };
@@ -86,11 +144,12 @@ class GuideWave {
     }
     const std::size_t g = Plane::bit_index(goal.x, goal.y, goal.z);
     set_label(g, 1);
-    active_lo_ = active_hi_ = g / Plane::kWordBits / 32U;
+    active_count_ = 0;
     last_word_ = (extent_.x - 1) / Plane::kWordBits;
     last_mask_ = Plane::row_mask(last_word_, extent_.x);
-    mark(s_->active, g / Plane::kWordBits);
+    mark_active(g / Plane::kWordBits);
     layer_ = 0;
+    work_ = 0;
     growing_ = true;
     reached_start_ = false;
   }
@@ -104,26 +163,29 @@ class GuideWave {
     // Candidates: the words next to an active one (a dilation of the active
     // marks, bit-parallel over the mark words), then each computed once. The
     // active marks are rebuilt for the words this layer labels.
-    std::size_t lo = 0, hi = 0;
-    candidates_around_active(lo, hi);
+    std::uint64_t work = 0U;
+    const std::size_t candidates = candidates_around_active(work);
     const Word lx = (from & 1U) != 0U ? Word{0} : ~Word{0};  // label `from` = (low ^ lx) & (high ^ hx)
     const Word hx = (from & 2U) != 0U ? Word{0} : ~Word{0};
     bool grew = false;
-    active_lo_ = kMarkWords;
-    active_hi_ = 0;
     // Labels written in this pass carry `to`, never `from`, so a word updated
     // before its neighbours does not change what they read as the last layer.
-    for (std::size_t m = lo; m <= hi; ++m) {
+    for (std::size_t c = 0; c < candidates; ++c) {
+      const std::size_t m = s_->candidate_list[c];
       Word bits = s_->candidate[m];
       s_->candidate[m] = 0U;
+      ++work;
       while (bits != 0U) {
         const std::size_t i = m * 32U + lowest_bit(bits);
         bits &= bits - 1U;
         if (i >= Plane::kWordCount) break;
+        ++work;
         const int w = static_cast<int>(i % kWords);
         const int y = static_cast<int>((i / kWords) % static_cast<std::size_t>(Grid::kCapacityY));
         const int z = static_cast<int>(i / (static_cast<std::size_t>(kWords) * Grid::kCapacityY));
-        if (y >= extent_.y || z >= extent_.z) continue;  // a row of the capacity outside the extent
+        // A row of the capacity outside the extent, or a word of a row past
+        // the extent's last one (its cells read as free: they must stay unlabelled).
+        if (y >= extent_.y || z >= extent_.z || w > last_word_) continue;
         // A word with no free, unreached cell left cannot change: most words
         // behind the front are such.
         const Word open = ~reached(i) & ~grid_->plane().word(i) & (w == last_word_ ? last_mask_ : ~Word{0});
@@ -133,12 +195,11 @@ class GuideWave {
         if (fresh == 0U) continue;
         if ((to & 1U) != 0U) s_->low.word(i) |= fresh;
         if ((to & 2U) != 0U) s_->high.word(i) |= fresh;
-        mark(s_->active, i);
-        if (m < active_lo_) active_lo_ = m;
-        if (m > active_hi_) active_hi_ = m;
+        mark_active(i);
         grew = true;
       }
     }
+    work_ += work;
     ++layer_;
     reached_start_ = label(Plane::bit_index(start.x, start.y, start.z)) != 0;
     growing_ = !reached_start_ && grew;
@@ -149,11 +210,19 @@ class GuideWave {
   // Layers grown so far: once the start is reached, its distance from the
   // goal in moves of the wave's kind.
   std::uint32_t layers() const { return layer_; }
+  // Mark and row words visited by the layers since begin() (at most 15 or 67
+  // per active word a layer, see above): for the bounded-work tests.
+  std::uint64_t work() const { return work_; }
 
   // Number of turning points of the traced route (start and goal excluded),
   // or -1 when the wave did not reach the start.
   int turn_count(const Cell& start, const Cell& goal) const {
-    return reached_start_ ? trace(start, goal, nullptr, 0, 0) : -1;
+    if (!reached_start_) return -1;
+    GuideTrace t{};
+    begin_trace(t, start, goal, /*count_only=*/true);
+    while (trace_step(t, 0, [](int, const Vec3&) {})) {
+    }
+    return t.total;
   }
 
   // Traces the route from start to goal and keeps only its turning points:
@@ -166,10 +235,56 @@ class GuideWave {
   // `total`, when given, receives turn_count().
   int turning_points(const Cell& start, const Cell& goal, Vec3* out, int capacity, int* total = nullptr) const {
     if (!reached_start_ || capacity < 1) return -1;
-    const int turns = trace(start, goal, nullptr, 0, 0);
-    if (total != nullptr) *total = turns;
-    if (turns < 0) return -1;
-    return trace(start, goal, out, turns, capacity);
+    GuideTrace t{};
+    begin_trace(t, start, goal);
+    while (trace_step(t, capacity, [out](int k, const Vec3& p) { out[k] = p; })) {
+    }
+    if (total != nullptr) *total = t.total;
+    return t.total < 0 ? -1 : t.points;
+  }
+
+  // The same, a step at a time: begin_trace(), then trace_step() until it
+  // returns false; t.points and t.total then hold what turning_points()
+  // returns and reports as `total`. `store(k, point)` receives the k-th kept
+  // turning point (k < capacity); a point may be stored again by the second
+  // walk, which runs only when the turns do not fit. Needs reached_start().
+  void begin_trace(GuideTrace& t, const Cell& start, const Cell& goal, bool count_only = false) const {
+    t.start = start;
+    t.goal = goal;
+    t.count_only = count_only;
+    t.second_walk = false;
+    t.turns = 0;
+    t.total = -1;
+    t.points = -1;
+    t.done = false;
+    restart_walk(t);
+  }
+
+  // One step of the walk (at most 26 + 8 (ex + ey + ez + 5) cells read).
+  // True while more steps are needed.
+  template <class Store>
+  bool trace_step(GuideTrace& t, int capacity, Store&& store) const {
+    if (t.done) return false;
+    if (walking(t)) {
+      const Cell next = downhill(t.here, t.goal);
+      if (segment_free(*grid_, centre(t.anchor), centre(next))) {
+        t.visible = next;
+      } else {
+        ++t.seen;
+        // The first walk keeps the first `capacity` turns: all of them when
+        // they fit. The second spreads `capacity` of them over the route.
+        const bool keep = !t.second_walk || t.turns <= capacity ||
+                          (static_cast<std::int64_t>(t.seen) * capacity) / t.turns >
+                              (static_cast<std::int64_t>(t.seen - 1) * capacity) / t.turns;
+        if (!t.count_only && keep && t.stored < capacity) store(t.stored++, cell_centre(t.visible));
+        t.anchor = t.visible;
+        t.visible = next;
+      }
+      t.here = next;
+      ++t.steps;
+    }
+    if (!walking(t)) end_walk(t, capacity);
+    return !t.done;
   }
 
  private:
@@ -252,7 +367,13 @@ class GuideWave {
   // --- active and candidate words ------------------------------------------
 
   static constexpr std::size_t kMarkWords = GuideScratch<Grid>::kMarkWords;
-  static void mark(Word* marks, std::size_t i) { marks[i / 32U] |= Word{1} << (i % 32U); }
+  using MarkIndex = typename GuideScratch<Grid>::MarkIndex;
+
+  void mark_active(std::size_t i) {
+    const std::size_t m = i / 32U;
+    if (s_->active[m] == 0U) s_->active_list[active_count_++] = static_cast<MarkIndex>(m);
+    s_->active[m] |= Word{1} << (i % 32U);
+  }
 
   // candidate = the words a move from an active word can label: +-1 word in
   // the same row, the rows +-1 in y and z (a face wave: those four rows
@@ -261,49 +382,41 @@ class GuideWave {
   // the 26 moves (active is the scratch between the passes). A shift may
   // also mark a word across a row's end: such a candidate computes nothing
   // new (it is computed from its true neighbours), so it costs only time.
-  // Clears `active`; [lo, hi] spans the candidate mark words.
-  void candidates_around_active(std::size_t& lo, std::size_t& hi) {
+  // Clears `active` and its list; returns the length of the candidate list.
+  std::size_t candidates_around_active(std::uint64_t& work) {
     constexpr std::size_t kRow = kWords;
     constexpr std::size_t kPlane = kRow * static_cast<std::size_t>(Grid::kCapacityY);
     Word* active = s_->active;
     Word* cand = s_->candidate;
-    std::size_t a_lo = active_lo_, a_hi = active_hi_;
-    if (moves_ == GuideMoves::kFaces) {
-      lo = a_lo;
-      hi = a_hi;
-      dilate(active, a_lo, a_hi, cand, lo, hi, kWords > 1 ? 1U : 0U, kRow, kPlane);
-    } else {
-      lo = a_lo;
-      hi = a_hi;
-      dilate(active, a_lo, a_hi, cand, lo, hi, kWords > 1 ? 1U : 0U, 0U, 0U);  // along x
-      for (std::size_t m = a_lo; m <= a_hi; ++m) active[m] = 0U;
-      a_lo = lo;
-      a_hi = hi;
-      dilate(cand, lo, hi, active, a_lo, a_hi, kRow, 0U, 0U);  // then y
-      for (std::size_t m = lo; m <= hi; ++m) cand[m] = 0U;
-      lo = a_lo;
-      hi = a_hi;
-      dilate(active, a_lo, a_hi, cand, lo, hi, kPlane, 0U, 0U);  // then z
-    }
-    for (std::size_t m = a_lo; m <= a_hi; ++m) active[m] = 0U;
+    MarkIndex* a_list = s_->active_list;
+    MarkIndex* c_list = s_->candidate_list;
+    const std::size_t n = active_count_;
+    active_count_ = 0;
+    work += n;
+    if (moves_ == GuideMoves::kFaces) return dilate(active, a_list, n, cand, c_list, kWords > 1 ? 1U : 0U, kRow, kPlane);
+    const std::size_t nx = dilate(active, a_list, n, cand, c_list, kWords > 1 ? 1U : 0U, 0U, 0U);  // along x
+    work += nx;
+    const std::size_t ny = dilate(cand, c_list, nx, active, a_list, kRow, 0U, 0U);  // then y
+    work += ny;
+    return dilate(active, a_list, ny, cand, c_list, kPlane, 0U, 0U);  // then z
   }
 
-  // dst |= src and src shifted by +-s1, +-s2, +-s3 bits (0: none), over
-  // src's mark words [s_lo, s_hi]; [d_lo, d_hi] grows to span what was set.
-  // Pushed from the non-zero source words, so a sparse wave on a big map
-  // pays for its marks, not for the span between them.
-  static void dilate(const Word* src, std::size_t s_lo, std::size_t s_hi, Word* dst, std::size_t& d_lo,
-                     std::size_t& d_hi, std::size_t s1, std::size_t s2, std::size_t s3) {
+  // dst |= src and src shifted by +-s1, +-s2, +-s3 bits (0: none), for the
+  // src mark words listed in src_list[0, n); src is cleared on the way. dst
+  // must be all 0 on entry; its list is written, and its length returned.
+  static std::size_t dilate(Word* src, const MarkIndex* src_list, std::size_t n, Word* dst, MarkIndex* dst_list,
+                            std::size_t s1, std::size_t s2, std::size_t s3) {
     const std::size_t shifts[3] = {s1, s2, s3};
+    std::size_t count = 0;
     const auto put = [&](std::size_t m, Word v) {
       if (v == 0U || m >= kMarkWords) return;
+      if (dst[m] == 0U) dst_list[count++] = static_cast<MarkIndex>(m);
       dst[m] |= v;
-      if (m < d_lo) d_lo = m;
-      if (m > d_hi) d_hi = m;
     };
-    for (std::size_t m = s_lo; m <= s_hi && m < kMarkWords; ++m) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t m = src_list[k];
       const Word v = src[m];
-      if (v == 0U) continue;
+      src[m] = 0U;
       put(m, v);
       for (const std::size_t sh : shifts) {
         if (sh == 0U) continue;
@@ -317,6 +430,7 @@ class GuideWave {
         if (r != 0U && m >= q + 1U) put(m - q - 1U, v << (32U - r));
       }
     }
+    return count;
   }
 
   static unsigned lowest_bit(Word v) {
@@ -334,30 +448,33 @@ class GuideWave {
 
   // --- the route ----------------------------------------------------------
 
-  // One walk down the wave. With `out`, of the route's `turns` turns the k-th
-  // (from 1) is stored when k * capacity / turns steps up: all of them when
-  // they fit, else `capacity` spread evenly. Returns the number stored, or
-  // without `out` the number of turns.
-  int trace(const Cell& start, const Cell& goal, Vec3* out, int turns, int capacity) const {
-    Cell anchor = start, here = start, visible = start;
-    int seen = 0, stored = 0;
-    // A traced step always lowers the distance by one: layer_ steps at most.
-    for (std::uint32_t steps = 0; steps <= layer_ && here != goal; ++steps) {
-      const Cell next = downhill(here, goal);
-      if (segment_free(*grid_, centre(anchor), centre(next))) {
-        visible = next;
-      } else {
-        ++seen;
-        const bool keep = turns <= capacity || (static_cast<std::int64_t>(seen) * capacity) / turns >
-                                                   (static_cast<std::int64_t>(seen - 1) * capacity) / turns;
-        if (out != nullptr && keep && stored < capacity) out[stored++] = cell_centre(visible);
-        anchor = visible;
-        visible = next;
-      }
-      here = next;
+  // A traced step always lowers the distance by one: layer_ + 1 steps at most.
+  bool walking(const GuideTrace& t) const { return t.steps <= layer_ && t.here != t.goal; }
+  static void restart_walk(GuideTrace& t) {
+    t.anchor = t.here = t.visible = t.start;
+    t.steps = 0;
+    t.seen = 0;
+    t.stored = 0;
+  }
+  void end_walk(GuideTrace& t, int capacity) const {
+    if (t.here != t.goal) {  // off the wave: no route
+      t.done = true;
+      return;
     }
-    if (here != goal) return -1;
-    return out != nullptr ? stored : seen;
+    if (!t.second_walk) {
+      t.total = t.seen;
+      if (t.count_only || t.seen <= capacity) {
+        t.points = t.count_only ? 0 : t.stored;
+        t.done = true;
+        return;
+      }
+      t.second_walk = true;  // too many turns: walk again, keeping `capacity` of them spread out
+      t.turns = t.seen;
+      restart_walk(t);
+      return;
+    }
+    t.points = t.stored;
+    t.done = true;
   }
 
   // Bit d set when neighbour d is inside the extent and free.
@@ -420,8 +537,8 @@ class GuideWave {
   const Grid* grid_ = nullptr;
   GuideScratch<Grid>* s_ = nullptr;
   Cell extent_{0, 0, 0};
-  std::size_t active_lo_ = 0;  // range of mark words holding active marks
-  std::size_t active_hi_ = 0;
+  std::size_t active_count_ = 0;  // length of the active list
+  std::uint64_t work_ = 0;
   int last_word_ = 0;  // the extent's last word of a row, and its cells
   Word last_mask_ = 0U;
   std::uint32_t layer_ = 0;

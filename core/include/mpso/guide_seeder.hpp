@@ -5,14 +5,18 @@
 // waypoints their turning points take), which decides the planner's final
 // status and its run-time waypoint count.
 //
-// Memory: a GuideWave (a few words) and the caller's GuideScratch. Work: as
-// GuideWave, one layer per grow().
+// Memory: a GuideWave and a GuideTrace (a few words), the route's turning
+// points (MaxWaypoints points, 12 bytes each) and the caller's GuideScratch.
+// Work: one unit per grow(): a layer of the wave while it grows, then one
+// step of the route trace (GuideWave::trace_step), so no unit walks the
+// whole route.
 #pragma once
 
 #include <cstdint>
 
 #include "mpso/cell.hpp"
 #include "mpso/guide_path.hpp"
+#include "mpso/point_store.hpp"
 #include "mpso/vec3.hpp"
 
 namespace mpso {
@@ -40,25 +44,42 @@ class GuideSeeder {
   void begin(const Grid& grid, const Cell& goal, int pass) {
     tried_ = true;
     pass_ = pass;
+    goal_ = goal;
+    tracing_ = false;
     wave_.begin(grid, goal, *scratch_, pass == 0 ? GuideMoves::kFaces : GuideMoves::kAll);
   }
 
-  // One layer; true while the wave goes on.
-  bool grow(const Cell& start) { return wave_.grow(start); }
+  // One unit: a layer of the wave, or once it reached the start a step of
+  // the route trace. True while either goes on: then call again; after
+  // false, take_route().
+  bool grow(const Cell& start) {
+    if (!tracing_) {
+      if (wave_.grow(start)) return true;
+      if (!wave_.reached_start()) return false;
+      wave_.begin_trace(trace_, start, goal_);
+      tracing_ = true;
+      return !trace_.done;
+    }
+    return wave_.trace_step(trace_, MaxWaypoints, [this](int k, const Vec3& p) { route_.col(k) = p; });
+  }
 
-  // After the wave ended: the route's turning points, at most MaxWaypoints
-  // (all of them when they fit: then start, out[0..count), goal is
-  // collision-free). Returns the count, or -1 when the wave proved the goal
-  // unreachable (remembered).
+  // After grow() returned false: the route's turning points, at most
+  // MaxWaypoints (all of them when they fit: then start, out[0..count), goal
+  // is collision-free). Returns the count, or -1 when the wave proved the
+  // goal unreachable (remembered). Finishes a wave or trace left unfinished.
   int take_route(const Cell& start, const Cell& goal, Vec3* out) {
+    static_cast<void>(goal);  // the wave's own (begin()), the same in every caller
+    while (grow(start)) {
+    }
     if (!wave_.reached_start()) {
       unreachable_ = true;
       return -1;
     }
-    int turns = 0;
-    const int stored = wave_.turning_points(start, goal, out, MaxWaypoints, &turns);
+    const int turns = trace_.total;
+    const int stored = turns < 0 ? -1 : trace_.points;
     if (turns > needed_) needed_ = turns;
     if (turns > MaxWaypoints) over_capacity_ = true;
+    for (int k = 0; k < stored; ++k) out[k] = route_.col(k);
     return stored;
   }
 
@@ -71,6 +92,10 @@ class GuideSeeder {
  private:
   Scratch* scratch_ = nullptr;
   GuideWave<Grid> wave_{};
+  GuideTrace trace_{};
+  PointStore<MaxWaypoints> route_{};  // the kept turning points, written by the trace
+  Cell goal_{0, 0, 0};
+  bool tracing_ = false;  // the wave reached the start; grow() steps the trace
   int pass_ = 0;
   int needed_ = 0;
   bool tried_ = false;

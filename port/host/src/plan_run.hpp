@@ -77,7 +77,7 @@ struct Workspace {
   using Grid = mpso::OccupancyGrid<NX, NY, NZ>;
   using Planner = mpso::Planner<Grid, kMaxParticles, kMaxWaypoints>;
   Grid grid;
-  Grid reached;
+  mpso::ReachScratch<Grid> reached;  // reachability proof
   typename Planner::Scratch guide;  // lent to the planner for its guide-route fallback
   Planner planner;
 };
