@@ -22,7 +22,7 @@ using Planner = mpso::Planner<Grid, 10, 8>;
 
 // Static storage: the planner and grids are too big for a target's test stack.
 Grid g_grid;
-Grid g_scratch;
+mpso::ReachScratch<Grid> g_scratch;
 Planner g_planner;
 Planner g_other;
 
@@ -286,5 +286,124 @@ TEST_CASE("with guide scratch: paper environments give valid, shorter paths for 
       guided += c.length;
     }
     CHECK(guided <= alone);
+  }
+}
+
+namespace {
+
+// A free cell that the best path's segment i crosses (its midpoint's cell),
+// other than the start and the goal; false when there is none.
+bool cell_on_best_path(const Grid& grid, const Planner& p, const mpso::Cell& s, const mpso::Cell& d, mpso::Cell& out) {
+  for (int i = 0; i + 1 < p.best_point_count(); ++i) {
+    const mpso::Vec3 a = p.best_point(i), b = p.best_point(i + 1);
+    // Lattice coordinates: their half sums are exact in float.
+    const mpso::Cell c{static_cast<int>(std::lround(0.5F * (a.x() + b.x()))),
+                       static_cast<int>(std::lround(0.5F * (a.y() + b.y()))),
+                       static_cast<int>(std::lround(0.5F * (a.z() + b.z())))};
+    if (c == s || c == d || grid.blocked(c)) continue;
+    out = c;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("a grid written during the search ends it with kGridChanged, never kOk through the new obstacle") {
+  REQUIRE(mpso::load_environment(mpso::kPaperEnv2, g_grid) == mpso::Status::kOk);
+  const mpso::Cell s = mpso::kPaperEnv2.start, d = mpso::kPaperEnv2.goal;
+  const mpso::Params p = mpso::tuned_preset();
+  REQUIRE(g_planner.start(g_grid, s, d, p, 42U) == mpso::Status::kOk);
+  // Step until the best path is collision-free, with the search still going.
+  mpso::Status st = mpso::Status::kRunning;
+  for (int i = 0; i < 100000 && st == mpso::Status::kRunning && !g_planner.best_cost().collision_free(); ++i) {
+    st = g_planner.step(1U);
+  }
+  REQUIRE(st == mpso::Status::kRunning);
+  REQUIRE(check_path(g_grid, g_planner, s, d).valid);
+  mpso::Cell c{};
+  REQUIRE(cell_on_best_path(g_grid, g_planner, s, d, c));
+  g_grid.set(c);
+  REQUIRE_FALSE(check_path(g_grid, g_planner, s, d).valid);  // the best path now crosses the obstacle
+  const std::uint32_t done = g_planner.progress().evaluations;
+  CHECK(g_planner.status() == mpso::Status::kGridChanged);
+  CHECK(g_planner.progress().status == mpso::Status::kGridChanged);
+  CHECK(g_planner.step(100U) == mpso::Status::kGridChanged);
+  CHECK(g_planner.step(UINT32_MAX) == mpso::Status::kGridChanged);
+  CHECK(g_planner.progress().evaluations == done);  // no more work
+  // The void path is not handed out: the readers say "no path", as before any evaluation.
+  CHECK_FALSE(g_planner.best_cost().collision_free());
+  CHECK(g_planner.best_cost().blocked_cells == UINT32_MAX);
+  CHECK(g_planner.best_point_count() == 2);
+  // A new start on the edited grid plans around the obstacle.
+  REQUIRE(g_planner.plan(g_grid, s, d, p, 42U) == mpso::Status::kOk);
+  CHECK(check_path(g_grid, g_planner, s, d).valid);
+  // A finished search is voided too, by any write (here: a free cell written free).
+  g_grid.set(c, false);
+  CHECK(g_planner.status() == mpso::Status::kGridChanged);
+  CHECK(g_planner.step(1U) == mpso::Status::kGridChanged);
+  CHECK_FALSE(g_planner.best_cost().feasible());
+  // So is a search whose grid was assigned other contents.
+  static Grid other;
+  REQUIRE(mpso::load_environment(mpso::kPaperEnv2, other) == mpso::Status::kOk);
+  REQUIRE(g_planner.plan(g_grid, s, d, p, 42U) == mpso::Status::kOk);
+  g_grid = other;
+  CHECK(g_planner.status() == mpso::Status::kGridChanged);
+}
+
+TEST_CASE("an obstacle on the best path at any moment of any search never ends in kOk") {
+  static Planner::Scratch scratch;
+  const mpso::Cell s = mpso::kPaperEnv1.start, d = mpso::kPaperEnv1.goal;
+  const mpso::Params presets[] = {mpso::paper_preset(), mpso::tuned_preset()};
+  int edited = 0;
+  for (const mpso::Params& p : presets) {
+    for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+      for (std::uint32_t before_edit : {1U, 10U, 60U, 200U}) {
+        REQUIRE(mpso::load_environment(mpso::kPaperEnv1, g_grid) == mpso::Status::kOk);
+        REQUIRE(g_planner.start(g_grid, s, d, p, seed, seed % 2U == 0U ? &scratch : nullptr) == mpso::Status::kOk);
+        mpso::Status st = g_planner.step(before_edit);
+        mpso::Cell c{};
+        if (st != mpso::Status::kRunning || !cell_on_best_path(g_grid, g_planner, s, d, c)) continue;
+        g_grid.set(c);
+        ++edited;
+        for (int calls = 0; calls < 100000 && st == mpso::Status::kRunning; ++calls) st = g_planner.step(7U);
+        CAPTURE(seed);
+        CAPTURE(before_edit);
+        CHECK(st == mpso::Status::kGridChanged);
+      }
+    }
+  }
+  CHECK(edited >= 24);
+}
+
+TEST_CASE("a refused start() clears the last search's progress") {
+  static Planner::Scratch scratch;
+  REQUIRE(mpso::load_environment(mpso::kPaperEnv2, g_grid) == mpso::Status::kOk);
+  const mpso::Cell s = mpso::kPaperEnv2.start, d = mpso::kPaperEnv2.goal;
+  mpso::Params p = mpso::tuned_preset();
+  REQUIRE(g_planner.plan(g_grid, s, d, p, 3U, &scratch) == mpso::Status::kOk);
+  const mpso::Progress last = g_planner.progress();
+  REQUIRE(last.iteration > 0U);
+  REQUIRE(last.evaluations > 0U);
+  REQUIRE(last.stop_reason != mpso::StopReason::kNone);
+  REQUIRE(g_planner.waypoints() > 0);
+  REQUIRE(g_planner.guide_turns() > 0);
+  p.max_speed = std::numeric_limits<float>::quiet_NaN();
+  const mpso::Params refused[] = {p, mpso::tuned_preset()};
+  const mpso::Cell goals[] = {d, s};  // bad parameters; start equals goal
+  for (int i = 0; i < 2; ++i) {
+    CAPTURE(i);
+    REQUIRE(g_planner.plan(g_grid, s, d, mpso::tuned_preset(), 3U, &scratch) == mpso::Status::kOk);
+    REQUIRE(g_planner.start(g_grid, s, goals[i], refused[i], 3U, &scratch) != mpso::Status::kOk);
+    const mpso::Progress now = g_planner.progress();
+    CHECK(now.status == mpso::Status::kNotStarted);
+    CHECK(now.iteration == 0U);
+    CHECK(now.evaluations == 0U);
+    CHECK(now.stop_reason == mpso::StopReason::kNone);
+    CHECK(now.best.blocked_cells == UINT32_MAX);
+    CHECK(now.best.length == 0.0F);
+    CHECK(g_planner.waypoints() == 0);
+    CHECK(g_planner.guide_turns() == 0);
+    CHECK(g_planner.best_point_count() == 2);
   }
 }

@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <climits>
 #include <cstring>
 
 #include <string>
@@ -22,6 +23,29 @@ TEST_CASE("every status has its own message and name") {
   }
   // One past the last enumerator is not a status: the count is exact.
   CHECK(std::strcmp(mpso::status_name(static_cast<mpso::Status>(mpso::kStatusCount)), "unknown") == 0);
+  // The last one added keeps the numbers of the others (the C API's enum mirrors them).
+  CHECK(static_cast<int>(mpso::Status::kGridChanged) == mpso::kStatusCount - 1);
+  CHECK(static_cast<int>(mpso::Status::kNotFlyable) == 13);
+  CHECK(std::strcmp(mpso::status_name(mpso::Status::kGridChanged), "grid_changed") == 0);
+}
+
+TEST_CASE("status_message and status_name take any int: the ones that are no status give the fallback") {
+  for (int i = 0; i < mpso::kStatusCount; ++i) {
+    CAPTURE(i);
+    CHECK(std::strcmp(mpso::status_message(i), mpso::status_message(static_cast<mpso::Status>(i))) == 0);
+    CHECK(std::strcmp(mpso::status_name(i), mpso::status_name(static_cast<mpso::Status>(i))) == 0);
+  }
+  // 256 and 270 would wrap to 0 and 14 in a Status (uint8_t): checked as ints first.
+  for (int v : {-1, -256, INT_MIN, static_cast<int>(mpso::kStatusCount), 255, 256, 256 + 14, 1000, INT_MAX}) {
+    CAPTURE(v);
+    CHECK(std::strcmp(mpso::status_message(v), "unknown status") == 0);
+    CHECK(std::strcmp(mpso::status_name(v), "unknown") == 0);
+  }
+  // Every value a Status can hold, too.
+  for (int v = mpso::kStatusCount; v < 256; ++v) {
+    CHECK(std::strcmp(mpso::status_name(static_cast<mpso::Status>(v)), "unknown") == 0);
+  }
+  static_assert(mpso::status_name(-1)[0] == 'u', "usable in constant expressions");
 }
 
 TEST_CASE("stop reasons and presets: one table each, names distinct and found by name") {

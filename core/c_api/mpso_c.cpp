@@ -18,6 +18,8 @@ static_assert(static_cast<int>(MPSO_UNREACHABLE) == static_cast<int>(mpso::Statu
 static_assert(static_cast<int>(MPSO_ROUTE_OVER_CAPACITY) == static_cast<int>(mpso::Status::kRouteOverCapacity),
               "status values");
 static_assert(static_cast<int>(MPSO_NOT_FLYABLE) == static_cast<int>(mpso::Status::kNotFlyable), "status values");
+static_assert(static_cast<int>(MPSO_GRID_CHANGED) == static_cast<int>(mpso::Status::kGridChanged), "status values");
+static_assert(static_cast<int>(MPSO_NOT_STARTED) == static_cast<int>(mpso::Status::kNotStarted), "status values");
 static_assert(static_cast<int>(MPSO_STOP_PROVEN_UNREACHABLE) == static_cast<int>(mpso::StopReason::kProvenUnreachable),
               "stop reason values");
 
@@ -25,10 +27,9 @@ static_assert(static_cast<int>(MPSO_STOP_PROVEN_UNREACHABLE) == static_cast<int>
 
 struct mpso_instance {
   Grid grid;
-  Grid scratch;                 // reachability proof
+  mpso::ReachScratch<Grid> scratch;  // reachability proof
   Planner::Scratch guide;       // guide routes, lent to every search
-  Planner planner;
-  bool started = false;  // a search over the current grid contents was started
+  Planner planner;  // notices a grid written after its start (the grid's change count)
 };
 
 namespace {
@@ -95,28 +96,22 @@ void to_c(const mpso::Params& q, mpso_params* p) {
   p->max_turn_deg = q.max_turn_deg;
 }
 
+// The best path may be read while the search runs and once it found a free path.
+bool path_readable(mpso::Status s) { return s == mpso::Status::kOk || s == mpso::Status::kRunning; }
+
 void fill_progress(const mpso_instance& inst, mpso_progress* out) {
   if (out == nullptr) return;
   const mpso::Progress p = inst.planner.progress();
-  out->status = inst.started ? to_c(p.status) : MPSO_NOT_STARTED;
+  out->status = to_c(p.status);
   out->iteration = p.iteration;
   out->evaluations = p.evaluations;
-  out->blocked_cells = p.best.blocked_cells;
-  out->length = p.best.length;
+  // Only the path the readers hand out is described (mpso_c.h).
+  const bool path = path_readable(p.status);
+  out->blocked_cells = path ? p.best.blocked_cells : MPSO_NO_PATH_BLOCKED_CELLS;
+  out->length = path ? p.best.length : 0.0F;
   out->stop_reason = static_cast<mpso_stop_reason>(static_cast<int>(p.stop_reason));
   out->waypoints = static_cast<uint16_t>(inst.planner.waypoints());
   out->guide_turns = static_cast<uint16_t>(inst.planner.guide_turns());
-}
-
-// The best path may be read while the search runs and once it found a free path.
-bool path_readable(const mpso_instance& inst) {
-  const mpso::Status s = inst.planner.status();
-  return inst.started && (s == mpso::Status::kOk || s == mpso::Status::kRunning);
-}
-
-mpso_status grid_changed(mpso_instance* inst, mpso::Status s) {
-  inst->started = false;
-  return to_c(s);
 }
 
 }  // namespace
@@ -141,25 +136,25 @@ void mpso_params_tuned(mpso_params* out) {
 
 mpso_status mpso_grid_reset(mpso_instance* inst, int32_t ex, int32_t ey, int32_t ez) {
   if (inst == nullptr) return MPSO_INVALID_PARAMETER;
-  return grid_changed(inst, inst->grid.reset(ex, ey, ez));
+  return to_c(inst->grid.reset(ex, ey, ez));
 }
 
 mpso_status mpso_grid_set(mpso_instance* inst, mpso_cell cell, int occupied) {
   if (inst == nullptr) return MPSO_INVALID_PARAMETER;
   if (!inst->grid.contains(to_core(cell))) return MPSO_INVALID_PARAMETER;
   inst->grid.set(to_core(cell), occupied != 0);
-  return grid_changed(inst, mpso::Status::kOk);
+  return MPSO_OK;
 }
 
 mpso_status mpso_grid_fill_box(mpso_instance* inst, const mpso_box* box, int occupied) {
   if (inst == nullptr || box == nullptr) return MPSO_INVALID_PARAMETER;
   inst->grid.fill_box(mpso::CellBox{to_core(box->min), to_core(box->max)}, occupied != 0);
-  return grid_changed(inst, mpso::Status::kOk);
+  return MPSO_OK;
 }
 
 mpso_status mpso_grid_inflate(mpso_instance* inst, int clearance) {
   if (inst == nullptr) return MPSO_INVALID_PARAMETER;
-  return grid_changed(inst, inst->grid.inflate(clearance));
+  return to_c(inst->grid.inflate(clearance));
 }
 
 mpso_status mpso_grid_load_paper(mpso_instance* inst, int which, mpso_cell* start, mpso_cell* goal) {
@@ -168,7 +163,7 @@ mpso_status mpso_grid_load_paper(mpso_instance* inst, int which, mpso_cell* star
   const mpso::Status s = mpso::load_environment(env, inst->grid);
   if (start != nullptr) *start = to_c(env.start);
   if (goal != nullptr) *goal = to_c(env.goal);
-  return grid_changed(inst, s);
+  return to_c(s);
 }
 
 int mpso_grid_blocked(const mpso_instance* inst, mpso_cell cell) {
@@ -183,19 +178,18 @@ mpso_status mpso_check_reachable(mpso_instance* inst, mpso_cell start, mpso_cell
 
 mpso_status mpso_start(mpso_instance* inst, mpso_cell start, mpso_cell goal, const mpso_params* params,
                        uint32_t seed) {
-  if (inst == nullptr || params == nullptr) return MPSO_INVALID_PARAMETER;
-  const mpso::Status s =
-      inst->planner.start(inst->grid, to_core(start), to_core(goal), to_core(*params), seed, &inst->guide);
-  inst->started = s == mpso::Status::kOk;
-  return to_c(s);
+  if (inst == nullptr) return MPSO_INVALID_PARAMETER;
+  if (params == nullptr) {
+    // Refused like any other bad parameter: through the core's start(), so
+    // the last search ends and its path is gone (all-zero Params are invalid).
+    (void)inst->planner.start(inst->grid, to_core(start), to_core(goal), mpso::Params{}, seed, &inst->guide);
+    return MPSO_INVALID_PARAMETER;
+  }
+  return to_c(inst->planner.start(inst->grid, to_core(start), to_core(goal), to_core(*params), seed, &inst->guide));
 }
 
 mpso_status mpso_step(mpso_instance* inst, uint32_t budget, mpso_progress* progress) {
   if (inst == nullptr || budget == 0U) return MPSO_INVALID_PARAMETER;
-  if (!inst->started) {
-    fill_progress(*inst, progress);
-    return MPSO_NOT_STARTED;
-  }
   const mpso::Status s = inst->planner.step(budget);
   fill_progress(*inst, progress);
   return to_c(s);
@@ -218,14 +212,14 @@ mpso_status mpso_get_progress(const mpso_instance* inst, mpso_progress* progress
 }
 
 int mpso_best_point_count(const mpso_instance* inst) {
-  if (inst == nullptr || !path_readable(*inst)) return 0;
+  if (inst == nullptr || !path_readable(inst->planner.status())) return 0;
   return inst->planner.best_point_count();
 }
 
 mpso_status mpso_best_point(const mpso_instance* inst, int index, mpso_point* out) {
   if (inst == nullptr || out == nullptr) return MPSO_INVALID_PARAMETER;
-  if (!inst->started) return MPSO_NOT_STARTED;
-  if (!path_readable(*inst)) return to_c(inst->planner.status());
+  const mpso::Status s = inst->planner.status();
+  if (!path_readable(s)) return to_c(s);
   if (index < 0 || index >= inst->planner.best_point_count()) return MPSO_INVALID_PARAMETER;
   const mpso::Vec3 p = inst->planner.best_point(index);
   out->x = p.x();
@@ -238,16 +232,9 @@ const char* mpso_version() { return MPSO_VERSION_STRING; }
 
 uint32_t mpso_version_number() { return static_cast<uint32_t>(MPSO_VERSION_NUMBER); }
 
-const char* mpso_status_message(mpso_status status) {
-  const int v = static_cast<int>(status);
-  if (v < 0 || v >= MPSO_STATUS_COUNT) return "unknown status";
-  return mpso::status_message(static_cast<mpso::Status>(v));
-}
+// The core's int overloads: range-checked before any conversion to an enum.
+const char* mpso_status_message(int status) { return mpso::status_message(status); }
 
-const char* mpso_status_name(mpso_status status) {
-  const int v = static_cast<int>(status);
-  if (v < 0 || v >= MPSO_STATUS_COUNT) return "unknown";
-  return mpso::status_name(static_cast<mpso::Status>(v));
-}
+const char* mpso_status_name(int status) { return mpso::status_name(status); }
 
 }  // extern "C"

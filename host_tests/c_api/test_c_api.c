@@ -1,6 +1,7 @@
 /* The C interface, from C: its version, presets, every error path that C callers meet,
  * one-shot and incremental planning (same answer to the bit), progress and
- * bounded steps, grid edits stopping a search, the reachability proof. */
+ * bounded steps, grid edits ending a search, the reachability proof. */
+#include <limits.h>
 #include <stdint.h>
 #include <string.h>
 
@@ -31,11 +32,24 @@ static void test_instances_and_messages(void) {
   CHECK(mpso_get_instance(0) != mpso_get_instance(1));
   CHECK(mpso_get_instance(MPSO_C_INSTANCES) == NULL);
   for (int s = 0; s < MPSO_STATUS_COUNT; ++s) {
-    CHECK(strcmp(mpso_status_message((mpso_status)s), "unknown status") != 0);
-    CHECK(strcmp(mpso_status_name((mpso_status)s), "unknown") != 0);
+    CHECK(strcmp(mpso_status_message(s), "unknown status") != 0);
+    CHECK(strcmp(mpso_status_name(s), "unknown") != 0);
+    CHECK(strcmp(mpso_status_name((mpso_status)s), mpso_status_name(s)) == 0); /* an mpso_status still works */
   }
   CHECK(strcmp(mpso_status_name(MPSO_OK), "ok") == 0);
-  CHECK(strcmp(mpso_status_message(MPSO_STATUS_COUNT), "unknown status") == 0);
+  CHECK(strcmp(mpso_status_name(MPSO_GRID_CHANGED), "grid_changed") == 0);
+  CHECK(MPSO_GRID_CHANGED == 14 && MPSO_STATUS_COUNT == 15); /* appended: every other value kept */
+  /* Any int: no cast to mpso_status (undefined for C++ callers out of range). */
+  const int not_status[] = {-1, -256, INT_MIN, MPSO_STATUS_COUNT, 255, 256, 256 + MPSO_GRID_CHANGED, INT_MAX};
+  for (unsigned i = 0; i < sizeof not_status / sizeof not_status[0]; ++i) {
+    CHECK(strcmp(mpso_status_message(not_status[i]), "unknown status") == 0);
+    CHECK(strcmp(mpso_status_name(not_status[i]), "unknown") == 0);
+  }
+}
+
+/* A progress without a readable path carries no path fields. */
+static int no_path_fields(const mpso_progress* pr) {
+  return pr->blocked_cells == MPSO_NO_PATH_BLOCKED_CELLS && pr->length == 0.0F;
 }
 
 static void test_version(void) {
@@ -59,7 +73,9 @@ static void test_errors(void) {
   const mpso_cell b = {20, 20, 20};
   CHECK(mpso_grid_reset(p, 26, 25, 25) == MPSO_INVALID_EXTENT);
   CHECK(mpso_grid_reset(p, 25, 25, 25) == MPSO_OK);
-  CHECK(mpso_step(p, 10, NULL) == MPSO_NOT_STARTED);
+  mpso_progress pr;
+  CHECK(mpso_step(p, 10, &pr) == MPSO_NOT_STARTED);
+  CHECK(pr.status == MPSO_NOT_STARTED && pr.iteration == 0 && pr.evaluations == 0 && no_path_fields(&pr));
   CHECK(mpso_best_point_count(p) == 0);
   CHECK(mpso_start(p, a, a, &params, 1) == MPSO_START_EQUALS_GOAL);
   const mpso_cell outside = {25, 0, 0};
@@ -139,10 +155,78 @@ static void test_plan_and_step(void) {
   print_u64(slices);
   platform_write(" slices of 10\n");
 
-  /* Editing the grid stops the search. */
+  /* Editing the grid ends the search, finished or not: its path is void. */
   const mpso_cell c = {0, 0, 0};
   CHECK(mpso_grid_set(inc, c, 1) == MPSO_OK);
-  CHECK(mpso_step(inc, 5, &pr) == MPSO_NOT_STARTED && pr.status == MPSO_NOT_STARTED);
+  CHECK(mpso_step(inc, 5, &pr) == MPSO_GRID_CHANGED && pr.status == MPSO_GRID_CHANGED);
+  CHECK(no_path_fields(&pr));
+  CHECK(pr.evaluations == done.evaluations && pr.iteration == done.iteration); /* of the ended search */
+  mpso_progress got;
+  CHECK(mpso_get_progress(inc, &got) == MPSO_OK && got.status == MPSO_GRID_CHANGED && no_path_fields(&got));
+  CHECK(mpso_best_point_count(inc) == 0);
+  CHECK(mpso_best_point(inc, 0, &end) == MPSO_GRID_CHANGED);
+  /* A refused start then clears the search's progress. */
+  CHECK(mpso_start(inc, s, s, &params, 42) == MPSO_START_EQUALS_GOAL);
+  CHECK(mpso_get_progress(inc, &got) == MPSO_OK && got.status == MPSO_NOT_STARTED && got.iteration == 0 &&
+        got.evaluations == 0 && got.stop_reason == MPSO_STOP_NONE && got.waypoints == 0 && got.guide_turns == 0 &&
+        no_path_fields(&got));
+  /* So does a NULL params pointer (C1, found by fuzz_c_api): the running search ends, its path is gone. */
+  CHECK(mpso_start(inc, s, g, &params, 42) == MPSO_OK);
+  CHECK(mpso_step(inc, 5, &pr) == MPSO_RUNNING);
+  CHECK(mpso_start(inc, s, g, NULL, 42) == MPSO_INVALID_PARAMETER);
+  CHECK(mpso_get_progress(inc, &got) == MPSO_OK && got.status == MPSO_NOT_STARTED && got.evaluations == 0 &&
+        no_path_fields(&got));
+  CHECK(mpso_best_point_count(inc) == 0);
+}
+
+/* An obstacle put on the best path of a running search: the search ends with
+ * MPSO_GRID_CHANGED, never MPSO_OK with a path through it; refused edits change
+ * nothing and let it go on. */
+static void test_grid_edit_mid_search(void) {
+  mpso_instance* p = mpso_get_instance(1);
+  mpso_cell s, g;
+  mpso_params params;
+  mpso_params_tuned(&params);
+  unsigned ended = 0, edits = 0;
+  for (uint32_t seed = 1; seed <= 6; ++seed) {
+    CHECK(mpso_grid_load_paper(p, 2, &s, &g) == MPSO_OK);
+    CHECK(mpso_start(p, s, g, &params, seed) == MPSO_OK);
+    mpso_progress pr;
+    CHECK(mpso_get_progress(p, &pr) == MPSO_OK && pr.status == MPSO_RUNNING);
+    mpso_status st = MPSO_RUNNING;
+    for (int i = 0; i < 100000 && st == MPSO_RUNNING && (pr.evaluations < 30U * seed || pr.blocked_cells != 0U); ++i) {
+      st = mpso_step(p, 3, &pr);
+    }
+    if (st != MPSO_RUNNING) continue;
+    /* Refused edits: not a write. */
+    const mpso_cell outside = {25, 0, 0};
+    CHECK(mpso_grid_set(p, outside, 1) == MPSO_INVALID_PARAMETER);
+    CHECK(mpso_grid_inflate(p, -1) == MPSO_INVALID_PARAMETER);
+    CHECK(mpso_grid_reset(p, 0, 25, 25) == MPSO_INVALID_EXTENT);
+    CHECK(mpso_get_progress(p, &pr) == MPSO_OK && pr.status == MPSO_RUNNING && pr.blocked_cells == 0U);
+    /* The middle of the first segment that is neither end's cell. */
+    const int n = mpso_best_point_count(p);
+    int placed = 0;
+    for (int i = 0; i + 1 < n && !placed; ++i) {
+      mpso_point a, b;
+      CHECK(mpso_best_point(p, i, &a) == MPSO_OK && mpso_best_point(p, i + 1, &b) == MPSO_OK);
+      const mpso_cell c = {(int32_t)(0.5F * (a.x + b.x) + 0.5F), (int32_t)(0.5F * (a.y + b.y) + 0.5F),
+                           (int32_t)(0.5F * (a.z + b.z) + 0.5F)};
+      if ((c.x == s.x && c.y == s.y && c.z == s.z) || (c.x == g.x && c.y == g.y && c.z == g.z)) continue;
+      if (mpso_grid_blocked(p, c) != 0) continue;
+      CHECK(mpso_grid_set(p, c, 1) == MPSO_OK);
+      placed = 1;
+    }
+    if (!placed) continue;
+    ++edits;
+    for (unsigned calls = 0; calls < 100000U && st == MPSO_RUNNING; ++calls) st = mpso_step(p, 7, &pr);
+    CHECK(st == MPSO_GRID_CHANGED);
+    if (st == MPSO_GRID_CHANGED && pr.status == MPSO_GRID_CHANGED && no_path_fields(&pr) &&
+        mpso_best_point_count(p) == 0)
+      ++ended;
+  }
+  CHECK(edits >= 5U);
+  CHECK(ended == edits);
 }
 
 static void test_unreachable(void) {
@@ -159,7 +243,9 @@ static void test_unreachable(void) {
   mpso_params params;
   mpso_params_tuned(&params);
   mpso_point pt;
-  CHECK(mpso_plan(p, s, g, &params, 1, NULL) == MPSO_UNREACHABLE);
+  mpso_progress pr;
+  CHECK(mpso_plan(p, s, g, &params, 1, &pr) == MPSO_UNREACHABLE);
+  CHECK(no_path_fields(&pr) && pr.stop_reason == MPSO_STOP_PROVEN_UNREACHABLE);
   CHECK(mpso_best_point_count(p) == 0);
   CHECK(mpso_best_point(p, 0, &pt) == MPSO_UNREACHABLE);
   CHECK(mpso_grid_inflate(p, -1) == MPSO_INVALID_PARAMETER);
@@ -192,7 +278,8 @@ static void test_wall_with_window(void) {
     const mpso_status st = mpso_plan(p, s, g, &alone, seed, &pr);
     if (st != MPSO_OK) {
       ++alone_failed;
-      if (st == MPSO_NO_PATH_FOUND && mpso_best_point_count(p) == 0 && mpso_best_point(p, 0, &pt) == MPSO_NO_PATH_FOUND)
+      if (st == MPSO_NO_PATH_FOUND && mpso_best_point_count(p) == 0 && mpso_best_point(p, 0, &pt) == MPSO_NO_PATH_FOUND &&
+          no_path_fields(&pr))
         ++refused_points;
     }
   }
@@ -249,7 +336,7 @@ static void test_flight_limits(void) {
   const mpso_cell high = {12, 12, 22};
   mpso_point pt;
   CHECK(mpso_plan(p, low, high, &params, 1, &pr) == MPSO_NOT_FLYABLE);
-  CHECK(pr.blocked_cells == 0);
+  CHECK(no_path_fields(&pr)); /* collision-free paths were found, but none is handed out */
   CHECK(mpso_best_point_count(p) == 0);
   CHECK(mpso_best_point(p, 0, &pt) == MPSO_NOT_FLYABLE);
   params.max_turn_deg = 200.0F;
@@ -262,6 +349,7 @@ int main(void) {
   test_instances_and_messages();
   test_errors();
   test_plan_and_step();
+  test_grid_edit_mid_search();
   test_unreachable();
   test_wall_with_window();
   test_flight_limits();

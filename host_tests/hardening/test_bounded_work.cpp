@@ -19,8 +19,8 @@
 //                      inside the grid (sum over axes of cells spanned + 1, + 1);
 //                      plus, per waypoint that lands in an obstacle, a repair
 //                      search of sum_{r=1..R} (2r+1)^3 cells (R <= 16: 166,752);
-//   check_reachable  <= NX*NY*NZ sweep pairs of 2*NX*NY*NZ cells each (ends
-//                      after the first sweep pair that changes nothing).
+//   check_reachable  <= 16 E + 1 row-word expansions, E = the extent's row
+//                      words (reachability.hpp; counted in test_linear_work.cpp).
 //
 // Every loop in the core has one of these bounds in sight; the tests below
 // measure them (and the fuzzer checks them on arbitrary input).
@@ -46,7 +46,7 @@ using OddPlanner = mpso::Planner<OddGrid, 4, 3>;
 
 // Static storage: planners and grids are too big for a target's test stack.
 Grid g_grid;
-Grid g_scratch;
+mpso::ReachScratch<Grid> g_scratch;
 OddGrid g_odd;
 Planner g_planner;
 Planner::Scratch g_guide;
@@ -323,11 +323,11 @@ TEST_CASE("every status value has a message, a name, and a call that produces it
   REQUIRE(pl.start(g_odd, {0, 0, 0}, {6, 4, 2}, small, 1U) == Status::kOk);
   saw(pl.step(1U));  // kRunning
   Status s = Status::kRunning;
-  while (s == Status::kRunning) s = pl.step(1000U);
+  for (int i = 0; i < 10000 && s == Status::kRunning; ++i) s = pl.step(1000U);  // bounded: a hang fails
   saw(s);  // kOk through the hole
   CHECK(s == Status::kOk);
   odd_wall(false);
-  static OddGrid scratch;
+  static mpso::ReachScratch<OddGrid> scratch;
   saw(mpso::check_reachable(g_odd, {0, 0, 0}, {6, 4, 2}, scratch));  // kUnreachable
   Params few = small;
   few.max_iterations = 5;
@@ -351,6 +351,13 @@ TEST_CASE("every status value has a message, a name, and a call that produces it
   s = pl.plan(g_odd, {0, 0, 0}, {0, 0, 2}, steep, 1U, &guide);
   saw(s);
   CHECK(s == Status::kNotFlyable);
+  // The grid written under a running search.
+  REQUIRE(pl.start(g_odd, {0, 0, 0}, {6, 4, 2}, small, 1U) == Status::kOk);
+  REQUIRE(pl.step(1U) == Status::kRunning);
+  g_odd.set(3, 2, 1);
+  s = pl.step(1U);
+  saw(s);
+  CHECK(s == Status::kGridChanged);
   for (unsigned i = 0; i < mpso::kStatusCount; ++i) {
     CAPTURE(mpso::status_name(static_cast<Status>(i)));
     CHECK(produced[i]);

@@ -4,6 +4,9 @@
 // 32-bit words (bit_plane.hpp), so 25x25x25 takes 625 words, 2,500 bytes. The extent (at most the capacity) is the world actually in
 // use; every cell outside it reads as occupied, which makes "leaves the grid"
 // and "hits an obstacle" the same test for the planner.
+//
+// changes() counts the calls that wrote the grid, so that a planner can tell
+// that the grid it searches was edited under it (Status::kGridChanged).
 #pragma once
 
 #include <cstddef>
@@ -32,6 +35,15 @@ class OccupancyGrid {
 
   // Starts empty with the full capacity as its extent.
   constexpr OccupancyGrid() = default;
+  constexpr OccupancyGrid(const OccupancyGrid&) = default;
+  // Assigning another grid's contents is a change of this grid: a planner
+  // searching it must see a new count, whatever the other grid's count is.
+  OccupancyGrid& operator=(const OccupancyGrid& other) {
+    unused_ = other.unused_;
+    bits_ = other.bits_;
+    ++changes_;
+    return *this;
+  }
 
   // Sets the extent and clears every cell. Returns kInvalidExtent (and changes
   // nothing) when an extent is below 1 or above the capacity.
@@ -42,7 +54,18 @@ class OccupancyGrid {
     return Status::kOk;
   }
 
-  void clear() { bits_.clear(); }
+  void clear() {
+    ++changes_;
+    bits_.clear();
+  }
+
+  // Incremented by every call that writes cells or the extent: set() of a
+  // cell inside the extent, fill_box() of a box that is not empty after
+  // clipping, clear(), a successful reset(), inflate() with a clearance, and
+  // assignment. Calls that write nothing leave it. Zero for a new grid (so a
+  // static grid stays in .bss); it wraps after 2^32 writes, so "unchanged"
+  // means "not written 2^32 times over" between two looks.
+  constexpr std::uint32_t changes() const { return changes_; }
 
   constexpr Cell extent() const { return Cell{NX - unused_.x, NY - unused_.y, NZ - unused_.z}; }
 
@@ -61,21 +84,32 @@ class OccupancyGrid {
   // Marks one cell; cells outside the extent are ignored (they are blocked anyway).
   void set(int x, int y, int z, bool occupied = true) {
     if (!contains(x, y, z)) return;
-    const std::size_t i = Plane::bit_index(x, y, z);
-    if (occupied) bits_.set(i);
-    else bits_.reset(i);
+    ++changes_;
+    mark(x, y, z, occupied);
   }
   void set(const Cell& c, bool occupied = true) { set(c.x, c.y, c.z, occupied); }
 
   // Marks an inclusive box, clipped to the extent; an inverted box marks nothing.
+  // Whole row words at a time: a box costs its rows times the words its x
+  // range spans, not its cell count.
   void fill_box(const CellBox& box, bool occupied = true) {
     const Cell ext = extent();
     const int x0 = clamp_lo(box.min.x), x1 = clamp_hi(box.max.x, ext.x);
     const int y0 = clamp_lo(box.min.y), y1 = clamp_hi(box.max.y, ext.y);
     const int z0 = clamp_lo(box.min.z), z1 = clamp_hi(box.max.z, ext.z);
+    if (x0 > x1 || y0 > y1 || z0 > z1) return;
+    ++changes_;
+    const int w0 = x0 / Plane::kWordBits, w1 = x1 / Plane::kWordBits;
     for (int z = z0; z <= z1; ++z)
-      for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x) set(x, y, z, occupied);
+      for (int y = y0; y <= y1; ++y) {
+        const std::size_t row = Plane::row_word(y, z);
+        for (int w = w0; w <= w1; ++w) {
+          // The bits of [x0, x1] in word w: below x1 + 1 and not below x0.
+          const Word m = Plane::row_mask(w, x1 + 1) & ~Plane::row_mask(w, x0);
+          Word& word = bits_.word(row + static_cast<std::size_t>(w));
+          word = occupied ? (word | m) : (word & ~m);
+        }
+      }
   }
 
   // Grows every obstacle by `clearance` cells in each axis direction (a cube,
@@ -85,6 +119,7 @@ class OccupancyGrid {
     constexpr int kMaxLine = NX > NY ? (NX > NZ ? NX : NZ) : (NY > NZ ? NY : NZ);
     if (clearance < 0 || clearance > kMaxLine) return Status::kInvalidParameter;
     if (clearance == 0) return Status::kOk;
+    ++changes_;
     bool line[static_cast<std::size_t>(kMaxLine)];
     const Cell ext = extent();
     for (int axis = 0; axis < 3; ++axis) {
@@ -126,23 +161,33 @@ class OccupancyGrid {
   }
 
  private:
+  using Word = typename Plane::Word;
+
   static constexpr int clamp_lo(int v) { return v < 0 ? 0 : v; }
   static constexpr int clamp_hi(int v, int extent) { return v >= extent ? extent - 1 : v; }
+
+  // One cell inside the extent, not counted: the public writers count once per call.
+  void mark(int x, int y, int z, bool occupied) {
+    const std::size_t i = Plane::bit_index(x, y, z);
+    if (occupied) bits_.set(i);
+    else bits_.reset(i);
+  }
 
   // Line `axis` through (a, b) in the other two axes, in (x, y, z) order.
   bool occupied_on_line(int axis, int i, int a, int b) const {
     return axis == 0 ? blocked(i, a, b) : axis == 1 ? blocked(a, i, b) : blocked(a, b, i);
   }
   void set_on_line(int axis, int i, int a, int b) {
-    if (axis == 0) set(i, a, b);
-    else if (axis == 1) set(a, i, b);
-    else set(a, b, i);
+    if (axis == 0) mark(i, a, b, true);
+    else if (axis == 1) mark(a, i, b, true);
+    else mark(a, b, i, true);
   }
 
   // Capacity minus extent, so that a default grid (full extent, all free) is
   // all zero bytes and a static grid lands in .bss, not in flash-backed .data.
   Cell unused_{0, 0, 0};
   Plane bits_{};
+  std::uint32_t changes_ = 0;
 };
 
 }  // namespace mpso

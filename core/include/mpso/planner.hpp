@@ -17,7 +17,13 @@
 //
 // Use: start(grid, s, d, params, seed), then step(budget) until it returns
 // something other than kRunning (or plan() to do both at once). The best path
-// so far is readable at any time through best_waypoint()/best_cost().
+// so far is readable at any time through best_point()/best_cost().
+//
+// A search belongs to the grid contents it started on: start() notes the
+// grid's change count, and once the grid is written (any OccupancyGrid writer)
+// status() and step() say kGridChanged and the readers show no path, so a
+// path through an obstacle added after start() is never reported kOk. The
+// grid must stay alive as long as status(), progress() or best_cost() are read.
 #pragma once
 
 #include <cstddef>
@@ -71,9 +77,16 @@ class Planner {
   Status start(const Grid& grid, const Cell& start_cell, const Cell& goal_cell, const Params& params,
                std::uint32_t seed, Scratch* scratch = nullptr) {
     phase_ = Phase::kIdle;
-    have_gbest_ = false;  // a refused start leaves no path behind
+    // A refused start leaves no path behind, and no progress of the last search.
+    have_gbest_ = false;
+    iteration_ = 0;
+    evaluations_ = 0;
+    stop_reason_ = StopReason::kNone;
+    guide_.reset(nullptr);
+    eval_.set_waypoints(0);
     const Status s = validate(grid, start_cell, goal_cell, params);
     if (s != Status::kOk) return s;
+    grid_changes_ = grid.changes();
     params_ = params;
     rng_ = Xorshift32(seed);
     guide_.reset(scratch);
@@ -96,10 +109,7 @@ class Planner {
       init_lo_(a) = lo > 0.0F ? lo : 0.0F;
       init_hi_(a) = hi < top(a) ? hi : top(a);
     }
-    iteration_ = 0;
-    evaluations_ = 0;
     cursor_ = 0;
-    stop_reason_ = StopReason::kNone;
     stall_since_ = 0;
     stall_reference_ = -1.0F;
     stall_on_length_ = true;
@@ -120,10 +130,13 @@ class Planner {
   // guide route needs more waypoints than MaxWaypoints). A unit is one fitness evaluation or one
   // refinement trial (both counted in progress().evaluations), or one layer of
   // the guide wave (counted as none); so evaluations grow by at most `budget`.
-  // step(0) does nothing. Before a successful start(): kNotStarted. The grid
-  // must not change while a search runs.
+  // step(0) does nothing. Before a successful start(): kNotStarted. Once the
+  // grid was written after start(): kGridChanged, and no more work (checked
+  // on every call and in the status it returns: within one call nothing else
+  // may write the grid).
   Status step(std::uint32_t budget) {
     if (phase_ == Phase::kIdle) return Status::kNotStarted;
+    if (grid_changed()) return Status::kGridChanged;
     for (std::uint32_t used = 0; used < budget && phase_ != Phase::kDone; ++used) {
       switch (phase_) {
         case Phase::kInit:
@@ -170,6 +183,7 @@ class Planner {
 
   Status status() const {
     if (phase_ == Phase::kIdle) return Status::kNotStarted;
+    if (grid_changed()) return Status::kGridChanged;
     if (phase_ != Phase::kDone) return Status::kRunning;
     const PathCost best = best_cost();
     if (best.feasible()) return Status::kOk;
@@ -180,17 +194,18 @@ class Planner {
 
   Progress progress() const { return Progress{status(), iteration_, evaluations_, best_cost(), stop_reason_}; }
 
-  // Best path so far: S, the waypoints, D. Before any evaluation it is the
-  // straight line's end points only (count 2). Check best_cost().feasible()
-  // (or status() == kOk) before flying it.
-  int best_point_count() const { return has_gbest() ? waypoints() + 2 : 2; }
+  // Best path so far: S, the waypoints, D. Before any evaluation (and after
+  // a refused start or a grid change) it is the straight line's end points
+  // only (count 2). Check best_cost().feasible() (or status() == kOk) before
+  // flying it.
+  int best_point_count() const { return path_valid() ? waypoints() + 2 : 2; }
   Vec3 best_point(int i) const {
     if (i <= 0) return eval_.start();
     if (i >= best_point_count() - 1) return eval_.goal();
     return gbest_.col(i - 1);
   }
-  // Before any evaluation: UINT32_MAX blocked cells (worse than any path).
-  PathCost best_cost() const { return have_gbest_ ? gbest_cost_ : PathCost{UINT32_MAX, 0.0F, 0.0F}; }
+  // Before any evaluation (or with a void path): UINT32_MAX blocked cells (worse than any path).
+  PathCost best_cost() const { return path_valid() ? gbest_cost_ : PathCost{UINT32_MAX, 0.0F, 0.0F}; }
   const Params& params() const { return params_; }
   // The search's waypoint count n (Params::waypoints, or more for a guide route).
   int waypoints() const { return eval_.waypoints(); }
@@ -202,6 +217,11 @@ class Planner {
   enum class Phase : std::uint8_t { kIdle, kInit, kSwarm, kRefine, kGuide, kDone };
 
   bool has_gbest() const { return have_gbest_; }
+
+  // The grid was written since start(). Never inside step()'s loop (checked on entry).
+  bool grid_changed() const { return phase_ != Phase::kIdle && eval_.grid().changes() != grid_changes_; }
+  // gbest exists and belongs to the grid as it is.
+  bool path_valid() const { return have_gbest_ && !grid_changed(); }
 
   static bool finite_in(float v, float lo, float hi) { return v >= lo && v <= hi; }  // false for NaN
 
@@ -552,6 +572,7 @@ class Planner {
   float stall_reference_ = 0.0F;  // start() sets it: -1, no reference yet
   bool stall_on_length_ = false;  // the stall reference is a length (else an excess); start() sets it
   std::uint32_t evaluations_ = 0;
+  std::uint32_t grid_changes_ = 0;  // grid.changes() at start()
 };
 
 }  // namespace mpso

@@ -21,10 +21,12 @@ enum class Status : std::uint8_t {
   kNoPathFound,       // the search ended without a collision-free path
   kRouteOverCapacity, // no collision-free path, and the guide route has more turns than MaxWaypoints
   kNotFlyable,        // collision-free paths found, none within the climb, descent and turn limits
+  kGridChanged,       // the grid was written after start(): the search ended, its path is void
 };
 
 // Number of enumerators; keep in step with the enum (a test walks them all).
-constexpr std::uint8_t kStatusCount = 14;
+// New values go at the end, so that a status keeps its number (the C API's too).
+constexpr std::uint8_t kStatusCount = 15;
 
 constexpr const char* status_message(Status s) {
   switch (s) {
@@ -45,6 +47,8 @@ constexpr const char* status_message(Status s) {
              "the planner's compiled MaxWaypoints";
     case Status::kNotFlyable:
       return "no flyable path found: the collision-free paths found break the climb, descent or turn limit";
+    case Status::kGridChanged:
+      return "grid changed during the search: the search ended and its path is void; start again";
   }
   return "unknown status";
 }
@@ -66,8 +70,19 @@ constexpr const char* status_name(Status s) {
     case Status::kNoPathFound: return "no_path";
     case Status::kRouteOverCapacity: return "route_over_capacity";
     case Status::kNotFlyable: return "not_flyable";
+    case Status::kGridChanged: return "grid_changed";
   }
   return "unknown";
+}
+
+// The same for a raw number (a status read from a log, a message, another
+// language): any int, the ones that are not a status give the fallback.
+// Checked before the conversion: a Status holds 0..255, an int far more.
+constexpr const char* status_message(int s) {
+  return s >= 0 && s < kStatusCount ? status_message(static_cast<Status>(s)) : "unknown status";
+}
+constexpr const char* status_name(int s) {
+  return s >= 0 && s < kStatusCount ? status_name(static_cast<Status>(s)) : "unknown";
 }
 
 }  // namespace mpso

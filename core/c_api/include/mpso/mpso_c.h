@@ -17,8 +17,11 @@
  * something other than MPSO_RUNNING (or mpso_plan for both). The best path
  * so far is readable with mpso_best_point() while the search runs and after
  * MPSO_OK; after any other final status the readers return no points, so
- * flight code cannot fly a path that collides. Changing the grid of a started
- * instance stops it (MPSO_NOT_STARTED until the next start). */
+ * flight code cannot fly a path that collides. Writing the grid of a started
+ * instance (any mpso_grid_* call that writes cells or the extent, even the
+ * values they had) ends its search, finished or not: MPSO_GRID_CHANGED, with
+ * no points, until the next mpso_start. A refused edit (an error status) and a
+ * box clipped to nothing write nothing and leave the search as it was. */
 #ifndef MPSO_C_H
 #define MPSO_C_H
 
@@ -69,7 +72,8 @@ typedef enum mpso_status {
   MPSO_NO_PATH_FOUND = 11,  /* the search ended without a collision-free path */
   MPSO_ROUTE_OVER_CAPACITY = 12, /* no free path; the guide route needs more than MPSO_C_MAX_WAYPOINTS */
   MPSO_NOT_FLYABLE = 13,    /* free paths found, none within the climb, descent and turn limits */
-  MPSO_STATUS_COUNT = 14
+  MPSO_GRID_CHANGED = 14,   /* the grid was written after mpso_start: the search ended, no path */
+  MPSO_STATUS_COUNT = 15    /* new values are added before it: every status keeps its number */
 } mpso_status;
 
 typedef enum mpso_stop_reason {
@@ -119,12 +123,23 @@ typedef struct mpso_params {
   float max_turn_deg;             /* 0..180, 0 = no limit: angle between consecutive segment directions */
 } mpso_params;
 
+/* blocked_cells of a progress without a path: worse than any path. */
+#define MPSO_NO_PATH_BLOCKED_CELLS UINT32_MAX
+
+/* The path fields (blocked_cells, length) describe the path that
+ * mpso_best_point() reads: while MPSO_RUNNING and after MPSO_OK. With any
+ * other status there is no path and they are MPSO_NO_PATH_BLOCKED_CELLS and 0
+ * (as while running before the first evaluation), never a stale path's
+ * values; so blocked_cells == 0 always means a readable collision-free path.
+ * The other fields describe the search: zero before the first successful
+ * mpso_start and after a refused one, the ended search's values after a final
+ * status (MPSO_GRID_CHANGED included). */
 typedef struct mpso_progress {
   mpso_status status;       /* MPSO_RUNNING while the search goes on */
   uint16_t iteration;       /* completed swarm iterations */
   uint32_t evaluations;     /* fitness evaluations so far */
-  uint32_t blocked_cells;   /* of the best path so far; 0 = collision-free */
-  float length;             /* of the best path so far, cells */
+  uint32_t blocked_cells;   /* of the best path so far; 0 = collision-free; see above without a path */
+  float length;             /* of the best path so far, cells; 0 without a path */
   mpso_stop_reason stop_reason;
   uint16_t waypoints;       /* intermediate waypoints of this search (more than asked for a guide route) */
   uint16_t guide_turns;     /* most turning points of a guide route; > MPSO_C_MAX_WAYPOINTS: did not fit */
@@ -140,7 +155,7 @@ mpso_instance* mpso_get_instance(unsigned index);
 void mpso_params_paper(mpso_params* out);
 void mpso_params_tuned(mpso_params* out);
 
-/* Grid editing (stops a started search). */
+/* Grid editing: a call that writes the grid ends a started search (MPSO_GRID_CHANGED). */
 mpso_status mpso_grid_reset(mpso_instance* inst, int32_t ex, int32_t ey, int32_t ez);
 mpso_status mpso_grid_set(mpso_instance* inst, mpso_cell cell, int occupied);
 mpso_status mpso_grid_fill_box(mpso_instance* inst, const mpso_box* box, int occupied);
@@ -178,8 +193,12 @@ mpso_status mpso_best_point(const mpso_instance* inst, int index, mpso_point* ou
 const char* mpso_version(void); /* never NULL */
 uint32_t mpso_version_number(void);
 
-const char* mpso_status_message(mpso_status status); /* never NULL */
-const char* mpso_status_name(mpso_status status);    /* short name, never NULL */
+/* Any int is accepted (an mpso_status converts to it): a value that is not a
+ * status gives "unknown status" / "unknown", so a number from a log or another
+ * language needs no cast to mpso_status (a C++ caller's cast of an out-of-range
+ * value to the enum would be undefined behaviour). */
+const char* mpso_status_message(int status); /* never NULL */
+const char* mpso_status_name(int status);    /* short name, never NULL */
 
 #ifdef __cplusplus
 }
