@@ -7,5 +7,6 @@ set(MPSO_CORE_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/test_reachability.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_guide_path.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_planner.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_repair.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_flight_limits.cpp
 )

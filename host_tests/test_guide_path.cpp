@@ -84,6 +84,18 @@ mpso::Cell random_free_cell(const G& g, mpso::Xorshift32& rng) {
   return mpso::Cell{0, 0, 0};
 }
 
+// Grows a begun wave to its end. Every layer but the last labels at least
+// one new cell, so a wave that is still growing after one call per cell of
+// the extent never ends: fail the case instead of hanging the suite.
+template <class Wave, class G>
+void grow_to_end(Wave& wave, const G& g, const mpso::Cell& start) {
+  const mpso::Cell e = g.extent();
+  const long cells = static_cast<long>(e.x) * e.y * e.z;
+  for (long calls = 0; calls <= cells; ++calls)
+    if (!wave.grow(start)) return;
+  FAIL("the guide wave was still growing after one layer per cell of the extent");
+}
+
 bool free_for_validator(const Grid& g, const mpso::Vec3& a, const mpso::Vec3& b) {
   const int extent[3] = {kEx, kEy, kEz};
   const double pa[3] = {a.x(), a.y(), a.z()}, pb[3] = {b.x(), b.y(), b.z()};
@@ -113,8 +125,7 @@ TEST_CASE("guide wave: distances and reachability match a plain BFS, both kinds 
       const bool all = kind == 1;
       const int expected = g_reference.distance(g_grid, goal, start, all);
       wave.begin(g_grid, goal, g_scratch, all ? mpso::GuideMoves::kAll : mpso::GuideMoves::kFaces);
-      while (wave.grow(start)) {
-      }
+      grow_to_end(wave, g_grid, start);
       CAPTURE(trial);
       CAPTURE(kind);
       REQUIRE(wave.reached_start() == (expected >= 0));
@@ -150,8 +161,7 @@ TEST_CASE("guide wave on rows of three words: distances match a plain BFS, both 
       const bool all = kind == 1;
       const int expected = g_wide_reference.distance(g_wide, goal, start, all);
       wave.begin(g_wide, goal, g_wide_scratch, all ? mpso::GuideMoves::kAll : mpso::GuideMoves::kFaces);
-      while (wave.grow(start)) {
-      }
+      grow_to_end(wave, g_wide, start);
       CAPTURE(trial);
       CAPTURE(kind);
       REQUIRE(wave.reached_start() == (expected >= 0));
@@ -183,8 +193,7 @@ TEST_CASE("guide route: turning points give a free path when they fit, and stay 
     const mpso::Cell goal = random_free_cell(g_grid, rng);
     for (int kind = 0; kind < 2; ++kind) {
       wave.begin(g_grid, goal, g_scratch, kind == 1 ? mpso::GuideMoves::kAll : mpso::GuideMoves::kFaces);
-      while (wave.grow(start)) {
-      }
+      grow_to_end(wave, g_grid, start);
       mpso::Vec3 turns[32];
       const int m = wave.turning_points(start, goal, turns, 32);
       if (!wave.reached_start()) {

@@ -1,9 +1,11 @@
 // Determinism probe: plans a fixed set of worlds x presets x seeds and prints,
 // per case, the outcome and an FNV-1a 64 digest of the exact bits of every
 // waypoint (plus status, iterations, evaluations, cost), then one digest of
-// everything. The same source runs on the host and on every target; the test
-// compares the two outputs line by line (compare_digests.cmake). No printf, no
-// heap: it links with the firmware's no-allocator platform on bare metal.
+// everything. The same source runs on the host and on every target; the tests
+// compare its output line by line with the committed golden.txt and, on a
+// target, with the host twin's (compare_digests.cmake). A new case changes
+// golden.txt (CMakeLists.txt says how to regenerate it). No printf, no heap: it
+// links with the firmware's no-allocator platform on bare metal.
 // Presets: paper, tuned (the swarm alone), tuned-scratch (tuned with the
 // guide scratch lent: the default configuration, guide waves and all) and
 // tuned-limits (tuned-scratch with climb, descent and turn limits).
@@ -20,7 +22,7 @@ using Grid = mpso::OccupancyGrid<25, 25, 25>;
 using Planner = mpso::Planner<Grid, 10, 8>;
 
 Grid g_grid;
-Grid g_reached;
+mpso::ReachScratch<Grid> g_reached;
 Planner g_planner;
 Planner::Scratch g_scratch;  // lent to the "tuned-scratch" cases; static, never on the stack
 
@@ -97,6 +99,15 @@ void build_sealed(Grid& g) {
   g.fill_box(mpso::CellBox{{19, 19, 19}, {23, 23, 23}}, false);
 }
 
+// Two walls 7 cells thick, passable over the top: a waypoint on a wall's
+// middle plane is 4 cells from free space, so the repair's radius (4 in the
+// paper preset) decides whether it gets out.
+void build_thick_walls(Grid& g) {
+  g.reset(25, 25, 25);
+  g.fill_box(mpso::CellBox{{4, 0, 0}, {10, 24, 12}});
+  g.fill_box(mpso::CellBox{{14, 0, 0}, {20, 24, 12}});
+}
+
 constexpr World kWorlds[] = {
     {"paper-env1", {25, 25, 25}, {2, 2, 2}, {23, 23, 23}, build_paper1},
     {"paper-env2", {25, 25, 25}, {2, 2, 2}, {23, 23, 23}, build_paper2},
@@ -105,6 +116,7 @@ constexpr World kWorlds[] = {
     {"random-boxes", {25, 25, 25}, {1, 1, 1}, {23, 23, 23}, build_random_boxes},
     {"wall-window", {24, 16, 12}, {2, 8, 5}, {21, 3, 6}, build_wall},
     {"sealed-goal", {25, 25, 25}, {2, 2, 2}, {21, 21, 21}, build_sealed},
+    {"thick-walls", {25, 25, 25}, {1, 12, 4}, {23, 12, 4}, build_thick_walls},
 };
 
 struct Preset {
@@ -130,11 +142,18 @@ constexpr std::uint32_t kSeeds[] = {1U, 7U, 0xC0FFEEU};
 
 std::uint64_t run_case(const World& w, const Preset& p, std::uint32_t seed, std::uint32_t budget) {
   // Incremental stepping with a small budget must give what one call gives.
+  // A search has far fewer units of work than kMaxStepCalls (200 iterations
+  // of 10 particles and 8 refinement trials, plus two waves of at most one
+  // layer per cell), and a step with a budget does at least one: a search
+  // still running after that many calls prints status=running and fails the
+  // comparison instead of hanging the probe.
+  constexpr std::uint32_t kMaxStepCalls = 100000U;
   mpso::Status s = g_planner.start(g_grid, w.start, w.goal, p.params, seed, p.scratch ? &g_scratch : nullptr);
   if (s == mpso::Status::kOk) {
-    do {
+    s = mpso::Status::kRunning;
+    for (std::uint32_t calls = 0; s == mpso::Status::kRunning && calls < kMaxStepCalls; ++calls) {
       s = g_planner.step(budget);
-    } while (s == mpso::Status::kRunning);
+    }
   }
   const mpso::Progress pr = g_planner.progress();
   Fnv f;
