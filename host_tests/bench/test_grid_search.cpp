@@ -15,6 +15,10 @@
 #include "mpso_bench/world.hpp"
 #include "mpso_host/scenario.hpp"
 
+#ifndef MPSO_MOVINGAI_REQUIRED
+#define MPSO_MOVINGAI_REQUIRED 1  // a missing A1 data set fails (see CMakeLists.txt)
+#endif
+
 using mpso::Cell;
 using mpso_bench::BitGrid;
 
@@ -80,13 +84,17 @@ TEST_CASE("A* reproduces the Moving AI A1 optima") {
   const std::string dir = MPSO_MOVINGAI_DIR;
   std::ifstream probe(dir + "/A1.3dmap");
   if (!probe) {
-    MESSAGE("Moving AI data not found in " << dir << "; skipped");
+#if MPSO_MOVINGAI_REQUIRED
+    FAIL("Moving AI data not found in " << dir << " (MPSO_ALLOW_MISSING_MOVINGAI_DATA=ON to skip)");
+#else
+    MESSAGE("Moving AI data not found in " << dir << "; skipped (MPSO_ALLOW_MISSING_MOVINGAI_DATA=ON)");
+#endif
     return;
   }
   mpso_host::Scenario map;
   REQUIRE(mpso_host::load_movingai_map(dir + "/A1.3dmap", map) == "");
   std::vector<mpso_host::MovingAiRow> rows;
-  REQUIRE(mpso_host::load_movingai_rows(dir + "/A1.3dmap.3dscen", map.extent, rows) == "");
+  REQUIRE(mpso_host::load_movingai_rows(dir + "/A1.3dmap.3dscen", dir + "/A1.3dmap", map.extent, rows) == "");
   REQUIRE(rows.size() == 10000U);
   BitGrid g;
   REQUIRE(mpso_host::fill_grid(map, g) == mpso::Status::kOk);

@@ -2,6 +2,8 @@
 // input gets one message naming the problem (and leaves the output alone).
 #include <doctest/doctest.h>
 
+#include <cstdio>
+#include <fstream>
 #include <string>
 
 #include "mpso/occupancy_grid.hpp"
@@ -238,4 +240,97 @@ TEST_CASE("scenario_from_environment is the compiled-in world") {
   CHECK(s.start == mpso::kPaperEnv2.start);
   CHECK(s.goal == mpso::kPaperEnv2.goal);
   CHECK(s.boxes.size() == mpso::kPaperEnv2.box_count);
+}
+
+// --- the streaming reader (issue 12) -----------------------------------------
+
+namespace {
+
+// The text written to a file and read back by load_scenario_json: the same
+// result as parse_scenario_json, the error prefixed with the path.
+void same_from_file(const std::string& text) {
+  const std::string path = "scenario-parser-stream.json";
+  { std::ofstream(path.c_str(), std::ios::binary) << text; }
+  mpso_host::Scenario a, b;
+  const std::string from_text = mpso_host::parse_scenario_json(text, a);
+  const std::string from_file = mpso_host::load_scenario_json(path, b);
+  std::remove(path.c_str());
+  CHECK(from_file == (from_text.empty() ? "" : path + ": " + from_text));
+  CHECK(mpso_host::scenario_to_json(a) == mpso_host::scenario_to_json(b));
+}
+
+std::string many_cells(int count) {
+  mpso_host::Scenario s;
+  REQUIRE(mpso_host::parse_scenario_json(kGood, s) == "");
+  for (int i = 0; i < count; ++i) s.cells.push_back(mpso::Cell{i % 25, (i / 25) % 20, (i / 500) % 15});
+  return mpso_host::scenario_to_json(s);
+}
+
+}  // namespace
+
+TEST_CASE("stream: a file reads as its text does, across the read buffer's ends") {
+  same_from_file(kGood);
+  same_from_file(kHead + R"(, "frame": {"cell_size": 1e400}})");
+  same_from_file(R"({"name": "t", "grid": [25, 25, 25],)");
+  same_from_file("");
+  const std::string big = many_cells(20000);  // about 300 KB: several 64 KiB reads
+  REQUIRE(big.size() > 200000U);
+  same_from_file(big);
+  same_from_file(big.substr(0, big.size() - 3));  // malformed at the very end: line and column from the file
+  mpso_host::Scenario s;
+  REQUIRE(mpso_host::parse_scenario_json(big, s) == "");
+  CHECK(s.cells.size() == 20002U);
+}
+
+TEST_CASE("stream: the first problem reported is the one a document tree reported") {
+  const std::string pre = R"({"name": "t", "grid": [9, 9, 9], "start": [1, 1, 1], "goal": [7, 7, 7], )";
+  // Malformed JSON anywhere comes first, then a duplicate key anywhere.
+  CHECK(mentions(error_of(pre + R"("obstacles": [], "bogus": 1, "cells": [[1, 2)"), "malformed JSON"));
+  CHECK(mentions(error_of(pre + R"("bogus": {"a": 1, "a": 2}, "obstacles": []})"), "malformed scenario: duplicate key \"a\""));
+  CHECK(mentions(error_of(R"({"grid": [9, 9, 9, 9], "x": {"k": 1, "k": 1}})"), "duplicate key \"k\""));
+  // Unknown top-level keys in sorted order, before missing ones and values.
+  CHECK(mentions(error_of(R"({"zeta": 1, "grid": 5, "alpha": 2})"), "scenario: unknown key \"alpha\""));
+  CHECK(mentions(error_of(R"({"start": [1, 1, 1], "grid": "x"})"), "scenario: missing key \"goal\""));
+  // The grid may come last: boxes and cells before it are still checked against it, in order.
+  CHECK(mentions(error_of(R"({"obstacles": [{"min": [0, 0, 0], "max": [9, 1, 1]}, 7], "name": "t",
+                              "start": [1, 1, 1], "goal": [7, 7, 7], "grid": [9, 9, 9]})"),
+                 "obstacles[0]: box [0, 0, 0]..[9, 1, 1] is outside the grid [9, 9, 9]"));
+  CHECK(mentions(error_of(pre + R"("obstacles": [{"min": [0, 0, 0], "max": [1, 1, 1]}, 7, {"min": [0, 0, 0]}]})"),
+                 "obstacles[1]: expected an object"));
+  CHECK(mentions(error_of(pre + R"("obstacles": [{"max": [1, 1, 1], "min": [0, 0, 0], "b": 1, "a": 2}]})"),
+                 "obstacles[0]: unknown key \"a\""));
+  CHECK(mentions(error_of(pre + R"("obstacles": [{"min": [0, 0, 0]}]})"), "obstacles[0]: missing key \"max\""));
+  CHECK(mentions(error_of(pre + R"("obstacles": [{"min": [0, 0], "max": [1, 1, "x"]}]})"),
+                 "obstacles[0].min: expected an array of 3 integers"));
+  CHECK(mentions(error_of(pre + R"("obstacles": [], "cells": [[1, 1, 1], [1, 1, 99], [1, [2], 1]]})"),
+                 "cells[1] [1, 1, 99] is outside"));
+  CHECK(mentions(error_of(pre + R"("obstacles": [], "cells": [[1, 1, 1], [1, [2], 1], [1, 1, 99]]})"),
+                 "cells[1][1]: expected an integer, got array"));
+  CHECK(mentions(error_of(pre + R"("obstacles": [], "cells": [[1, 1, 1, 1]]})"), "cells[0]: expected an array of 3"));
+  CHECK(mentions(error_of(pre + R"("obstacles": [], "cells": {"x": 1}})"), "cells: expected an array of [x, y, z] cells"));
+  // The grid's errors before the start's, whatever their order in the text.
+  CHECK(mentions(error_of(R"({"start": [99, 1, 1], "name": "t", "goal": [7, 7, 7], "obstacles": [], "grid": [9, 0, 9]})"),
+                 "grid[1]: 0 is out of range [1, 8192] (grid extents are 1..8192)"));
+  CHECK(mentions(error_of(R"({"name": "t", "grid": [9, 9, 9], "start": [1, 1, 1], "goal": [7, 7, 7], "obstacles": [],
+                              "cells": [[1, 2, 3]], "obstacles": []})"),
+                 "duplicate key \"obstacles\""));
+}
+
+TEST_CASE("stream: hostile values are summarised, not stored") {
+  // A name of 1 MB is kept (it is the name); a huge unknown value, a deeply
+  // nested element and a long triple are read through, keeping no more than
+  // their kind, their length and the stack of open brackets.
+  const std::string pre = R"({"name": "t", "grid": [9, 9, 9], "start": [1, 1, 1], "goal": [7, 7, 7], "obstacles": [])";
+  std::string nested(200000, '[');
+  nested += std::string(200000, ']');
+  CHECK(mentions(error_of(pre + R"(, "cells": [)" + nested + "]}"), "cells[0]: expected an array of 3 integers"));
+  std::string longest = "[1";
+  for (int i = 0; i < 100000; ++i) longest += ", 1";
+  CHECK(mentions(error_of(pre + R"(, "cells": [)" + longest + "]]}"), "cells[0]: expected an array of 3 integers"));
+  CHECK(mentions(error_of(pre + R"(, "zz": )" + nested + "}"), "unknown key \"zz\""));
+  mpso_host::Scenario s;
+  const std::string name(1 << 20, 'n');
+  REQUIRE(mpso_host::parse_scenario_json(R"({"name": ")" + name + R"(", "grid": [9, 9, 9], "start": [1, 1, 1],
+                                             "goal": [7, 7, 7], "obstacles": []})", s) == "");
+  CHECK(s.name == name);
 }

@@ -1,7 +1,9 @@
 #include "map_input.hpp"
 
 #include <cstdio>
+#include <exception>
 #include <memory>
+#include <new>
 #include <string>
 #include <utility>
 #include <vector>
@@ -44,7 +46,10 @@ std::string read_stdin(std::size_t cap, std::string& out) {
 
 std::string input_name(const MapOptions& m) { return m.path == "-" ? std::string("standard input") : m.path; }
 
-std::string load_map(const MapOptions& m, bool need_endpoints, Scenario& out, double* optimal_length) {
+namespace {
+
+// load_map() without its last resort.
+std::string load_map_throwing(const MapOptions& m, bool need_endpoints, Scenario& out, double* optimal_length) {
   const MapKind kind = map_kind(m.path);
   const bool octomap_options = m.has_start || m.has_goal || m.has_bbox || m.unknown_given;
   if (!m.scen.empty() && kind != MapKind::kMovingAi) return "--scen needs a Moving AI .3dmap as the scenario";
@@ -82,7 +87,22 @@ std::string load_map(const MapOptions& m, bool need_endpoints, Scenario& out, do
     e = parse_scenario_json(text, out);
     return e.empty() ? e : "standard input: " + e;
   }
-  return load_scenario_file(m.path, out);
+  return load_scenario_json(m.path, out);
+}
+
+}  // namespace
+
+std::string load_map(const MapOptions& m, bool need_endpoints, Scenario& out, double* optimal_length) {
+  // The readers turn their own failures into lines; this catches what is
+  // left (a chunk of standard input, a message string), so that running out
+  // of memory is exit 2 with one line in every tool, never an abort.
+  try {
+    return load_map_throwing(m, need_endpoints, out, optimal_length);
+  } catch (const std::bad_alloc&) {
+    return input_name(m) + ": not enough memory to read it";
+  } catch (const std::exception& ex) {
+    return input_name(m) + ": cannot be read: " + ex.what();
+  }
 }
 
 }  // namespace mpso_host

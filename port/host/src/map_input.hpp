@@ -1,7 +1,8 @@
 // Loading the world a command line names (cli_options.hpp's MapOptions), for
 // mpso-plan and mpso-convert alike: the format by the file's name, the
 // options checked against it, one line of error text (empty = success).
-// The path "-" reads a JSON scenario from standard input.
+// The path "-" reads a JSON scenario from standard input; every other path
+// must name a regular file within its format's cap (scenario.hpp, InputFile).
 #pragma once
 
 #include <cstddef>

@@ -1,12 +1,13 @@
 #include "mpso_host/mission.hpp"
 
-#include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <cstdlib>
 #include <exception>
 #include <fstream>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -47,25 +48,24 @@ std::string check_item_frame(int frame, std::size_t index) {
          " is not 0 (MAV_FRAME_GLOBAL) or 3 (MAV_FRAME_GLOBAL_RELATIVE_ALT)";
 }
 
-// Whole-field number parsing for the text format: "12abc" is an error, not 12.
+// Whole-field number parsing for the text format, as strict as the other
+// readers (std::from_chars, not strtod: no leading spaces, no '+', no hex, no
+// inf/nan, no overflow): "12abc" is an error, not 12. The format has no NaN
+// (the writer puts 0), so a number must be finite.
 bool parse_double(const std::string& s, double& out) {
-  if (s.empty()) return false;
-  const char* b = s.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(b, &end);
-  if (end != b + s.size() || errno == ERANGE) return false;
+  double v = 0.0;
+  const char* end = s.data() + s.size();
+  const auto r = std::from_chars(s.data(), end, v, std::chars_format::general);
+  if (r.ec != std::errc{} || r.ptr != end || !finite(v)) return false;
   out = v;
   return true;
 }
 
 bool parse_int(const std::string& s, long& out) {
-  if (s.empty()) return false;
-  const char* b = s.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const long v = std::strtol(b, &end, 10);
-  if (end != b + s.size() || errno == ERANGE) return false;
+  long v = 0;
+  const char* end = s.data() + s.size();
+  const auto r = std::from_chars(s.data(), end, v);
+  if (r.ec != std::errc{} || r.ptr != end) return false;
   out = v;
   return true;
 }
@@ -80,6 +80,27 @@ std::vector<std::string> split_tabs(const std::string& line) {
     from = tab + 1;
   }
   return fields;
+}
+
+// Duplicate keys are refused, as by the scenario reader (nlohmann keeps the
+// last of two; the parse callback sees them all).
+struct DuplicateKeys {
+  std::vector<std::set<std::string>> open;
+  bool found = false;
+  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+    if (event == json::parse_event_t::object_start) open.emplace_back();
+    if (event == json::parse_event_t::object_end && !open.empty()) open.pop_back();
+    if (event == json::parse_event_t::key && !open.empty() && parsed.is_string() &&
+        !open.back().insert(parsed.get<std::string>()).second)
+      found = true;
+    return true;
+  }
+};
+
+// "[json.exception.parse_error.101] parse error at line 3, column 5: ..." -> without the bracket tag.
+std::string without_tag(const std::string& what) {
+  const std::size_t close = what.find("] ");
+  return close == std::string::npos ? what : what.substr(close + 2);
 }
 
 // JSON helpers that report instead of throwing.
@@ -235,8 +256,14 @@ std::string mission_to_wpl(const Mission& m, std::string& out) {
 
 std::string parse_qgc_plan(const std::string& text, Mission& out) {
   try {
-    const json plan = json::parse(text, nullptr, false);
-    if (plan.is_discarded()) return "plan: not valid JSON";
+    DuplicateKeys dup;
+    json plan;
+    try {
+      plan = json::parse(text, [&dup](int d, json::parse_event_t ev, json& p) { return dup(d, ev, p); });
+    } catch (const json::exception& ex) {  // parse_error (with line and column) or a number overflow
+      return "plan: malformed JSON: " + without_tag(ex.what());
+    }
+    if (dup.found) return "plan: malformed JSON: a duplicate key";
     const json* ft = member(plan, "fileType");
     if (ft == nullptr || *ft != "Plan") return "plan: \"fileType\" is not \"Plan\"";
     int version = 0;
@@ -313,9 +340,11 @@ std::string parse_wpl(const std::string& text, Mission& out) {
         if (!parse_int(fields[k], ints[k])) return where + "field " + std::to_string(k + 1) + " is not an integer";
       long ac = 0;
       if (!parse_int(fields[11], ac) || (ac != 0 && ac != 1)) return where + "AUTOCONTINUE is not 0 or 1";
+      if (ints[1] != 0 && ints[1] != 1) return where + "CURRENT WP is not 0 or 1";
       std::array<double, 7> p{};
       for (std::size_t k = 0; k < 7; ++k)
-        if (!parse_double(fields[4 + k], p[k])) return where + "field " + std::to_string(5 + k) + " is not a number";
+        if (!parse_double(fields[4 + k], p[k]))
+          return where + "field " + std::to_string(5 + k) + " is not a finite number";
       if (ints[0] < 0 || static_cast<std::size_t>(ints[0]) != expected)
         return where + "INDEX " + fields[0] + " is not " + std::to_string(expected);
       ++expected;

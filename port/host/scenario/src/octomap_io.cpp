@@ -511,14 +511,11 @@ std::string parse_octomap(const std::string& bytes, const std::string& name, con
 
 std::string load_octomap(const std::string& path, const OctomapOptions& opt, Scenario& out) {
   try {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) return path + " is a directory, not an octree file";
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return "cannot open " + path;
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    if (in.bad()) return "cannot read " + path;
-    return parse_labelled(ss.str(), base_name(path), path, opt, out);
+    // Regular files only, at most the format's cap (scenario.hpp's InputFile).
+    std::string bytes;
+    const std::string e =
+        read_text_file(path, has_suffix(path, ".ot") ? InputKind::kOctomapFull : InputKind::kOctomapBinary, bytes);
+    return e.empty() ? parse_labelled(bytes, base_name(path), path, opt, out) : e;
   } catch (const std::exception& ex) {
     return path + ": cannot be read: " + ex.what();
   }

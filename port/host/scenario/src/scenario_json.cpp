@@ -1,13 +1,22 @@
 // The strict JSON scenario reader and its writer.
 //
-// nlohmann::json does the lexing; everything about the schema is checked here,
-// key by key, so that a typo in a hand-written scenario is an error naming
-// the key rather than an obstacle silently missing from the world.
+// nlohmann::json does the lexing, as SAX events (json::sax_parse): no
+// document tree is built, so memory is the scenario's own vectors however
+// large the file (a tree took about 100 bytes per cell, and on a bad_alloc
+// its destructor, which allocates, ended the process). Everything about the
+// schema is checked here, key by key, so that a typo in a hand-written
+// scenario is an error naming the key rather than an obstacle silently
+// missing from the world. Values are summarised as they stream by (a
+// triple's first three elements, an object's known keys), which is all the
+// checks look at, so a hostile value costs no memory either.
 #include <cmath>
 #include <cstdint>
-#include <set>
+#include <iterator>
+#include <new>
 #include <sstream>
 #include <string>
+#include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -19,19 +28,87 @@ namespace {
 
 using nlohmann::json;
 
+// A value's JSON type; the three number kinds as nlohmann parses them
+// (non-negative integers unsigned, negative ones signed, the rest float).
+enum class Kind : unsigned char { kNone, kNull, kBoolean, kInteger, kUnsigned, kFloat, kString, kArray, kObject };
+
+// nlohmann's type_name() for the same value, so that messages stay as they were.
+const char* type_name(Kind k) {
+  switch (k) {
+    case Kind::kNull: return "null";
+    case Kind::kBoolean: return "boolean";
+    case Kind::kInteger:
+    case Kind::kUnsigned:
+    case Kind::kFloat: return "number";
+    case Kind::kString: return "string";
+    case Kind::kArray: return "array";
+    case Kind::kObject: return "object";
+    case Kind::kNone: break;
+  }
+  return "discarded";
+}
+
+struct Scalar {
+  Kind kind = Kind::kNone;
+  long long i = 0;
+  std::uint64_t u = 0;
+  double d = 0.0;
+};
+
+bool is_number(const Scalar& v) { return v.kind == Kind::kInteger || v.kind == Kind::kUnsigned || v.kind == Kind::kFloat; }
+
+double as_double(const Scalar& v) {
+  if (v.kind == Kind::kInteger) return static_cast<double>(v.i);
+  if (v.kind == Kind::kUnsigned) return static_cast<double>(v.u);
+  return v.d;
+}
+
+// An array as the triple readers see it: its length and first three elements.
+struct Triple {
+  Kind kind = Kind::kNone;
+  std::size_t size = 0;
+  Scalar e[3];
+};
+
+// An object's keys as check_keys sees them: which known ones it has, and its
+// first unknown key in sorted order (what iterating a std::map meets first).
+struct Keys {
+  unsigned present = 0;
+  bool unknown = false;
+  std::string first_unknown;
+  void add_unknown(const std::string& k) {
+    if (!unknown || k < first_unknown) first_unknown = k;
+    unknown = true;
+  }
+};
+
+struct Box {
+  Kind kind = Kind::kNone;
+  Keys keys;  // bit 0 "min", bit 1 "max"
+  Triple min, max;
+};
+
+struct FrameValue {
+  Kind kind = Kind::kNone;
+  Keys keys;  // bit 0 "cell_size", bit 1 "geodetic_origin"
+  Scalar cell_size;
+  Triple origin;
+};
+
 std::string where(const std::string& path) { return path.empty() ? "scenario" : path; }
 
 // One integer in [lo, hi]; JSON floats such as 2.0 are refused on purpose:
 // cell indices are integers and a fraction would be a silent truncation.
-std::string read_int(const json& v, const std::string& path, long long lo, long long hi, int& out) {
-  if (!v.is_number_integer()) return where(path) + ": expected an integer, got " + std::string(v.type_name());
+std::string read_int(const Scalar& v, const std::string& path, long long lo, long long hi, int& out) {
+  if (v.kind != Kind::kInteger && v.kind != Kind::kUnsigned) {
+    return where(path) + ": expected an integer, got " + type_name(v.kind);
+  }
   long long x = 0;
-  if (v.is_number_unsigned()) {
-    const auto u = v.get<std::uint64_t>();
-    if (u > static_cast<std::uint64_t>(hi)) return where(path) + ": " + std::to_string(u) + " is out of range";
-    x = static_cast<long long>(u);
+  if (v.kind == Kind::kUnsigned) {
+    if (v.u > static_cast<std::uint64_t>(hi)) return where(path) + ": " + std::to_string(v.u) + " is out of range";
+    x = static_cast<long long>(v.u);
   } else {
-    x = v.get<long long>();
+    x = v.i;
   }
   if (x < lo || x > hi) {
     return where(path) + ": " + std::to_string(x) + " is out of range [" + std::to_string(lo) + ", " +
@@ -41,65 +118,111 @@ std::string read_int(const json& v, const std::string& path, long long lo, long 
   return {};
 }
 
-std::string read_triple(const json& v, const std::string& path, int out[3]) {
-  if (!v.is_array() || v.size() != 3) return where(path) + ": expected an array of 3 integers";
+std::string read_triple(const Triple& v, const std::string& path, int out[3]) {
+  if (v.kind != Kind::kArray || v.size != 3) return where(path) + ": expected an array of 3 integers";
   for (std::size_t i = 0; i < 3; ++i) {
-    std::string e = read_int(v[i], path + "[" + std::to_string(i) + "]", INT32_MIN, INT32_MAX, out[i]);
+    std::string e = read_int(v.e[i], path + "[" + std::to_string(i) + "]", INT32_MIN, INT32_MAX, out[i]);
     if (!e.empty()) return e;
   }
   return {};
+}
+
+// The common case without building a path: three integers that fit an int.
+bool quick_triple(const Triple& v, int out[3]) {
+  if (v.kind != Kind::kArray || v.size != 3) return false;
+  for (int i = 0; i < 3; ++i) {
+    const Scalar& c = v.e[i];
+    if (c.kind == Kind::kUnsigned && c.u <= static_cast<std::uint64_t>(INT32_MAX)) {
+      out[i] = static_cast<int>(c.u);
+    } else if (c.kind == Kind::kInteger && c.i >= INT32_MIN && c.i <= INT32_MAX) {
+      out[i] = static_cast<int>(c.i);
+    } else {
+      return false;
+    }
+  }
+  return true;
 }
 
 std::string fmt(const int v[3]) {
   return "[" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " + std::to_string(v[2]) + "]";
 }
 
-std::string read_cell(const json& v, const std::string& path, const int extent[3], mpso::Cell& out) {
+std::string cell_outside(const mpso::Cell& c, const std::string& path, const int extent[3]) {
+  const int v[3] = {c.x, c.y, c.z};
+  for (int a = 0; a < 3; ++a) {
+    if (v[a] < 0 || v[a] >= extent[a]) return path + " " + fmt(v) + " is outside the grid " + fmt(extent);
+  }
+  return {};
+}
+
+std::string read_cell(const Triple& v, const std::string& path, const int extent[3], mpso::Cell& out) {
   int c[3] = {0, 0, 0};
   std::string e = read_triple(v, path, c);
   if (!e.empty()) return e;
-  for (int a = 0; a < 3; ++a) {
-    if (c[a] < 0 || c[a] >= extent[a]) return path + " " + fmt(c) + " is outside the grid " + fmt(extent);
-  }
-  out = mpso::Cell{c[0], c[1], c[2]};
+  const mpso::Cell cell{c[0], c[1], c[2]};
+  if (!(e = cell_outside(cell, path, extent)).empty()) return e;
+  out = cell;
   return {};
 }
 
 // A key as JSON text: control characters escaped, so a message stays one line.
 std::string quoted(const std::string& key) { return json(key).dump(-1, ' ', false, json::error_handler_t::replace); }
 
-std::string check_keys(const json& obj, const std::string& path, const std::set<std::string>& allowed,
-                       const std::set<std::string>& required) {
-  for (auto it = obj.begin(); it != obj.end(); ++it) {
-    if (allowed.count(it.key()) == 0U) return where(path) + ": unknown key " + quoted(it.key());
-  }
-  for (const std::string& k : required) {
-    if (!obj.contains(k)) return where(path) + ": missing key \"" + k + "\"";
+// `names` are the known keys, bit i for names[i]; `required` lists them in sorted order.
+std::string check_keys(const Keys& k, const std::string& path, const char* const* names,
+                       const std::vector<int>& required_sorted) {
+  if (k.unknown) return where(path) + ": unknown key " + quoted(k.first_unknown);
+  for (const int i : required_sorted) {
+    if ((k.present & (1U << static_cast<unsigned>(i))) == 0U) {
+      return where(path) + ": missing key \"" + names[i] + "\"";
+    }
   }
   return {};
 }
 
-std::string read_box(const json& v, const std::string& path, const int extent[3], mpso::CellBox& out) {
-  if (!v.is_object()) return path + ": expected an object {\"min\": [x,y,z], \"max\": [x,y,z]}";
-  std::string e = check_keys(v, path, {"min", "max"}, {"min", "max"});
-  if (!e.empty()) return e;
+const char* const kBoxKeys[] = {"min", "max"};
+const char* const kFrameKeys[] = {"cell_size", "geodetic_origin"};
+const char* const kTopKeys[] = {"name", "grid", "start", "goal", "obstacles", "cells", "frame"};
+enum TopKey { kName, kGrid, kStart, kGoal, kObstacles, kCells, kFrame, kTopKeyCount };
+
+std::string box_path(std::size_t i) { return "obstacles[" + std::to_string(i) + "]"; }
+
+// What does not depend on the grid: the shape, the keys, integer corners.
+std::string box_shape(const Box& v, std::size_t index, mpso::CellBox& out) {
   int lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
-  if (!(e = read_triple(v["min"], path + ".min", lo)).empty()) return e;
-  if (!(e = read_triple(v["max"], path + ".max", hi)).empty()) return e;
-  for (int a = 0; a < 3; ++a) {
-    if (lo[a] > hi[a]) return path + ": min " + fmt(lo) + " is above max " + fmt(hi) + " (boxes are inclusive)";
-    if (lo[a] < 0 || hi[a] >= extent[a]) {
-      return path + ": box " + fmt(lo) + ".." + fmt(hi) + " is outside the grid " + fmt(extent);
-    }
+  if (v.kind == Kind::kObject && !v.keys.unknown && v.keys.present == 3U && quick_triple(v.min, lo) &&
+      quick_triple(v.max, hi)) {
+    out = mpso::CellBox{{lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}};
+    return {};
   }
+  const std::string path = box_path(index);
+  if (v.kind != Kind::kObject) return path + ": expected an object {\"min\": [x,y,z], \"max\": [x,y,z]}";
+  std::string e = check_keys(v.keys, path, kBoxKeys, {1, 0});
+  if (!e.empty()) return e;
+  if (!(e = read_triple(v.min, path + ".min", lo)).empty()) return e;
+  if (!(e = read_triple(v.max, path + ".max", hi)).empty()) return e;
   out = mpso::CellBox{{lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}};
   return {};
 }
 
+// What does: per axis, inverted first, then outside the grid.
+std::string box_range(const mpso::CellBox& b, std::size_t index, const int extent[3]) {
+  const int lo[3] = {b.min.x, b.min.y, b.min.z}, hi[3] = {b.max.x, b.max.y, b.max.z};
+  for (int a = 0; a < 3; ++a) {
+    if (lo[a] > hi[a]) {
+      return box_path(index) + ": min " + fmt(lo) + " is above max " + fmt(hi) + " (boxes are inclusive)";
+    }
+    if (lo[a] < 0 || hi[a] >= extent[a]) {
+      return box_path(index) + ": box " + fmt(lo) + ".." + fmt(hi) + " is outside the grid " + fmt(extent);
+    }
+  }
+  return {};
+}
+
 // Any finite JSON number, integer or not (metres and degrees may be written as 2 or 2.0).
-std::string read_number(const json& v, const std::string& path, double& out) {
-  if (!v.is_number()) return path + ": expected a number, got " + std::string(v.type_name());
-  const double x = v.get<double>();
+std::string read_number(const Scalar& v, const std::string& path, double& out) {
+  if (!is_number(v)) return path + ": expected a number, got " + std::string(type_name(v.kind));
+  const double x = as_double(v);
   if (!std::isfinite(x)) return path + ": expected a finite number";
   out = x;
   return {};
@@ -107,25 +230,25 @@ std::string read_number(const json& v, const std::string& path, double& out) {
 
 std::string number_text(double v) { return json(v).dump(); }
 
-std::string read_frame(const json& v, Frame& out) {
-  if (!v.is_object()) {
+std::string read_frame(const FrameValue& v, Frame& out) {
+  if (v.kind != Kind::kObject) {
     return "frame: expected an object {\"cell_size\": metres, \"geodetic_origin\": [latitude, longitude, altitude]}";
   }
-  std::string e = check_keys(v, "frame", {"cell_size", "geodetic_origin"}, {"cell_size"});
+  std::string e = check_keys(v.keys, "frame", kFrameKeys, {0});
   if (!e.empty()) return e;
   Frame f;
-  if (!(e = read_number(v["cell_size"], "frame.cell_size", f.cell_size)).empty()) return e;
+  if (!(e = read_number(v.cell_size, "frame.cell_size", f.cell_size)).empty()) return e;
   if (!(f.cell_size > 0.0)) {
     return "frame.cell_size: expected a positive number of metres, got " + number_text(f.cell_size);
   }
-  if (v.contains("geodetic_origin")) {
-    const json& g = v["geodetic_origin"];
-    if (!g.is_array() || g.size() != 3) {
+  if ((v.keys.present & 2U) != 0U) {
+    const Triple& g = v.origin;
+    if (g.kind != Kind::kArray || g.size != 3) {
       return "frame.geodetic_origin: expected [latitude, longitude, altitude] (degrees, degrees, metres)";
     }
     double lla[3] = {0.0, 0.0, 0.0};
     for (std::size_t i = 0; i < 3; ++i) {
-      if (!(e = read_number(g[i], "frame.geodetic_origin[" + std::to_string(i) + "]", lla[i])).empty()) return e;
+      if (!(e = read_number(g.e[i], "frame.geodetic_origin[" + std::to_string(i) + "]", lla[i])).empty()) return e;
     }
     if (lla[0] < -90.0 || lla[0] > 90.0) {
       return "frame.geodetic_origin[0]: latitude " + number_text(lla[0]) + " is outside [-90, 90]";
@@ -142,45 +265,57 @@ std::string read_frame(const json& v, Frame& out) {
   return {};
 }
 
-// nlohmann keeps the last of two equal keys; the parse callback sees them all,
-// so a stack of key sets (one per open object) catches duplicates.
-// It also keeps the latest key of every open object, so that an error the
-// lexer raises inside a value (a number too large for a double) can name it.
-struct DuplicateKeyCheck {
-  std::vector<std::set<std::string>> open;
-  std::vector<std::string> latest;
-  std::string error;
-
-  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start:
-        open.emplace_back();
-        latest.emplace_back();
-        break;
-      case json::parse_event_t::object_end:
-        if (!open.empty()) open.pop_back();
-        if (!latest.empty()) latest.pop_back();
-        break;
-      case json::parse_event_t::key:
-        if (!open.empty() && parsed.is_string()) {
-          latest.back() = parsed.get<std::string>();
-          const std::string& k = latest.back();  // const: std::quoted would take a mutable string
-          if (!open.back().insert(k).second && error.empty()) error = "duplicate key " + quoted(k);
-        }
-        break;
-      default: break;
-    }
-    return true;
+// A duplicate key anywhere is an error (a tree would keep the last silently),
+// so every open object keeps its keys; and its latest key, so that an error
+// the lexer raises inside a value (a number too large for a double) can name
+// where. Levels are reused, so a box's two keys cost no allocation.
+class KeyCheck {
+ public:
+  void open() {
+    if (depth_ == levels_.size()) levels_.emplace_back();
+    Level& l = levels_[depth_++];
+    l.few.clear();
+    l.many.clear();
+    l.latest.clear();
   }
-
+  void close() {
+    if (depth_ > 0U) --depth_;
+  }
+  void key(const std::string& k) {
+    if (depth_ == 0U) return;
+    Level& l = levels_[depth_ - 1U];
+    l.latest = k;
+    if (!error_.empty()) return;  // only the first is reported: no need to keep more keys
+    bool seen = false;
+    if (l.many.empty() && l.few.size() < kFew) {
+      for (const std::string& f : l.few) seen = seen || f == k;
+      if (!seen) l.few.push_back(k);
+    } else {
+      if (l.many.empty()) l.many.insert(l.few.begin(), l.few.end());
+      seen = !l.many.insert(k).second;
+    }
+    if (seen) error_ = "duplicate key " + quoted(k);
+  }
+  const std::string& error() const { return error_; }
+  // "frame.cell_size": the latest key of each open object, outermost first.
   std::string path() const {
     std::string p;
-    for (const std::string& k : latest) {
-      if (k.empty()) break;
-      p += (p.empty() ? "" : ".") + k;
+    for (std::size_t i = 0; i < depth_ && !levels_[i].latest.empty(); ++i) {
+      p += (p.empty() ? "" : ".") + levels_[i].latest;
     }
     return p;
   }
+
+ private:
+  static constexpr std::size_t kFew = 16;
+  struct Level {
+    std::vector<std::string> few;
+    std::unordered_set<std::string> many;
+    std::string latest;
+  };
+  std::vector<Level> levels_;
+  std::size_t depth_ = 0;
+  std::string error_;
 };
 
 // "[json.exception.parse_error.101] parse error at line 3, column 5: ..." -> without the bracket tag.
@@ -189,59 +324,353 @@ std::string without_tag(const std::string& what) {
   return close == std::string::npos ? what : what.substr(close + 2);
 }
 
-std::string parse_into(const std::string& text, Scenario& out) {
-  DuplicateKeyCheck dup;
-  json doc;
-  try {
-    doc = json::parse(text, [&dup](int d, json::parse_event_t ev, json& p) { return dup(d, ev, p); });
-  } catch (const json::parse_error& ex) {
-    return "malformed JSON: " + without_tag(ex.what());
-  } catch (const json::out_of_range& ex) {  // "number overflow parsing '1e400'"
-    const std::string at = quoted(dup.path());  // escaped, so the message stays one line
-    return (at == "\"\"" ? std::string("scenario") : at.substr(1, at.size() - 2)) + ": " + without_tag(ex.what());
+// The SAX handler. Each value's place in the schema is its role; the stack
+// holds one entry per open array or object. Boxes and cells go straight
+// into `s`; the checks that need the grid (which may come last) run at the
+// end, over what was stored. When a section has a problem, storing it stops
+// there: its first problem is the one reported.
+class Reader {
+ public:
+  using number_integer_t = json::number_integer_t;
+  using number_unsigned_t = json::number_unsigned_t;
+  using number_float_t = json::number_float_t;
+  using string_t = json::string_t;
+  using binary_t = json::binary_t;
+
+  explicit Reader(Scenario& s) : s_(s) {}
+
+  bool null() { return scalar(Scalar{Kind::kNull}); }
+  bool boolean(bool /*val*/) { return scalar(Scalar{Kind::kBoolean}); }
+  bool number_integer(number_integer_t v) {
+    Scalar x{Kind::kInteger};
+    x.i = v;
+    return scalar(x);
   }
-  if (!dup.error.empty()) return "malformed scenario: " + dup.error;
-  if (!doc.is_object()) return "scenario: expected a JSON object at the top level";
-
-  std::string e = check_keys(doc, "", {"name", "grid", "start", "goal", "obstacles", "cells", "frame"},
-                             {"name", "grid", "start", "goal", "obstacles"});
-  if (!e.empty()) return e;
-
-  if (!doc["name"].is_string()) return "name: expected a string";
-  out.name = doc["name"].get<std::string>();
-
-  const json& grid = doc["grid"];
-  if (!grid.is_array() || grid.size() != 3) return "grid: expected an array of 3 positive integers";
-  for (std::size_t i = 0; i < 3; ++i) {
-    e = read_int(grid[i], "grid[" + std::to_string(i) + "]", 1, kMaxScenarioExtent, out.extent[i]);
-    if (!e.empty()) return e + " (grid extents are 1.." + std::to_string(kMaxScenarioExtent) + ")";
+  bool number_unsigned(number_unsigned_t v) {
+    Scalar x{Kind::kUnsigned};
+    x.u = v;
+    return scalar(x);
   }
-  if (!(e = read_cell(doc["start"], "start", out.extent, out.start)).empty()) return e;
-  if (!(e = read_cell(doc["goal"], "goal", out.extent, out.goal)).empty()) return e;
-
-  const json& obstacles = doc["obstacles"];
-  if (!obstacles.is_array()) return "obstacles: expected an array of boxes";
-  out.boxes.clear();
-  out.boxes.reserve(obstacles.size());
-  for (std::size_t i = 0; i < obstacles.size(); ++i) {
-    mpso::CellBox b{};
-    if (!(e = read_box(obstacles[i], "obstacles[" + std::to_string(i) + "]", out.extent, b)).empty()) return e;
-    out.boxes.push_back(b);
+  bool number_float(number_float_t v, const string_t& /*text*/) {
+    Scalar x{Kind::kFloat};
+    x.d = v;
+    return scalar(x);
   }
-  out.cells.clear();
-  if (doc.contains("cells")) {
-    const json& cells = doc["cells"];
-    if (!cells.is_array()) return "cells: expected an array of [x, y, z] cells";
-    out.cells.reserve(cells.size());
-    for (std::size_t i = 0; i < cells.size(); ++i) {
-      mpso::Cell c{};
-      if (!(e = read_cell(cells[i], "cells[" + std::to_string(i) + "]", out.extent, c)).empty()) return e;
-      out.cells.push_back(c);
+  bool string(string_t& v) {
+    if (!stack_.empty() && stack_.back().object && stack_.back().child == Role::kName) name_ = std::move(v);
+    return scalar(Scalar{Kind::kString});
+  }
+  bool binary(binary_t& /*val*/) { return scalar(Scalar{Kind::kNone}); }  // not in JSON text
+  bool start_object(std::size_t /*elements*/) {
+    keys_.open();
+    return open(Kind::kObject);
+  }
+  bool key(string_t& k) {
+    keys_.key(k);
+    Open& o = stack_.back();
+    o.child = Role::kSkip;
+    switch (o.role) {
+      case Role::kTop: {
+        for (int i = 0; i < kTopKeyCount; ++i) {
+          if (k == kTopKeys[i]) {
+            top_.present |= 1U << static_cast<unsigned>(i);
+            o.child = kTopRoles[i];
+            return true;
+          }
+        }
+        top_.add_unknown(k);
+        return true;
+      }
+      case Role::kBox: return known_key(k, kBoxKeys, box_.keys, {Role::kBoxMin, Role::kBoxMax}, o);
+      case Role::kFrame: return known_key(k, kFrameKeys, frame_.keys, {Role::kCellSize, Role::kOrigin}, o);
+      default: return true;
     }
   }
-  out.frame = Frame{};
-  if (doc.contains("frame") && !(e = read_frame(doc["frame"], out.frame)).empty()) return e;
-  return {};
+  bool end_object() {
+    keys_.close();
+    return close();
+  }
+  bool start_array(std::size_t /*elements*/) { return open(Kind::kArray); }
+  bool end_array() { return close(); }
+  bool parse_error(std::size_t /*position*/, const std::string& /*last_token*/, const json::exception& ex) {
+    const int family = ex.id / 100;
+    if (family == 1) {
+      syntax_ = "malformed JSON: " + without_tag(ex.what());
+    } else if (family == 4) {  // "number overflow parsing '1e400'"
+      const std::string at = quoted(keys_.path());  // escaped, so the message stays one line
+      syntax_ = (at == "\"\"" ? std::string("scenario") : at.substr(1, at.size() - 2)) + ": " + without_tag(ex.what());
+    } else {
+      syntax_ = std::string("scenario could not be read: ") + ex.what();
+    }
+    return false;
+  }
+
+  const std::string& syntax_error() const { return syntax_; }
+
+  // After the whole text parsed: the first problem, in the order the checks
+  // of a document tree met them; "" with `s` complete.
+  std::string finish() {
+    if (!keys_.error().empty()) return "malformed scenario: " + keys_.error();
+    if (top_kind_ != Kind::kObject) return "scenario: expected a JSON object at the top level";
+    std::string e = check_keys(top_, "", kTopKeys, {kGoal, kGrid, kName, kObstacles, kStart});
+    if (!e.empty()) return e;
+    if (name_kind_ != Kind::kString) return "name: expected a string";
+    s_.name = std::move(name_);
+    if (grid_.kind != Kind::kArray || grid_.size != 3) return "grid: expected an array of 3 positive integers";
+    for (std::size_t i = 0; i < 3; ++i) {
+      e = read_int(grid_.e[i], "grid[" + std::to_string(i) + "]", 1, kMaxScenarioExtent, s_.extent[i]);
+      if (!e.empty()) return e + " (grid extents are 1.." + std::to_string(kMaxScenarioExtent) + ")";
+    }
+    if (!(e = read_cell(start_, "start", s_.extent, s_.start)).empty()) return e;
+    if (!(e = read_cell(goal_, "goal", s_.extent, s_.goal)).empty()) return e;
+    if (obstacles_kind_ != Kind::kArray) return "obstacles: expected an array of boxes";
+    for (std::size_t i = 0; i < s_.boxes.size(); ++i) {
+      if (!(e = box_range(s_.boxes[i], i, s_.extent)).empty()) return e;
+    }
+    if (!obstacles_error_.empty()) return obstacles_error_;
+    if ((top_.present & (1U << kCells)) != 0U) {
+      if (cells_kind_ != Kind::kArray) return "cells: expected an array of [x, y, z] cells";
+      for (std::size_t i = 0; i < s_.cells.size(); ++i) {
+        if (!(e = cell_outside(s_.cells[i], "cells[" + std::to_string(i) + "]", s_.extent)).empty()) return e;
+      }
+      if (!cells_error_.empty()) return cells_error_;
+    }
+    s_.frame = Frame{};
+    if ((top_.present & (1U << kFrame)) != 0U && !(e = read_frame(frame_, s_.frame)).empty()) return e;
+    return {};
+  }
+
+ private:
+  enum class Role : unsigned char {
+    kSkip,  // a value whose contents no check looks at
+    kTop,
+    kName,
+    kGrid,
+    kStart,
+    kGoal,
+    kObstacles,
+    kBox,
+    kBoxMin,
+    kBoxMax,
+    kCells,
+    kCell,
+    kFrame,
+    kCellSize,
+    kOrigin,
+    kElement,  // of a triple
+  };
+  static constexpr Role kTopRoles[kTopKeyCount] = {Role::kName,      Role::kGrid,  Role::kStart, Role::kGoal,
+                                                   Role::kObstacles, Role::kCells, Role::kFrame};
+
+  struct Open {
+    Role role;
+    bool object;
+    Role child;              // an object's: set by each key; an array's: its elements'
+    Triple* triple;          // an array read as a triple
+    std::size_t count;       // elements so far (arrays)
+    std::size_t index;       // this value's index in its array
+  };
+
+  bool known_key(const std::string& k, const char* const* names, Keys& keys, std::initializer_list<Role> roles,
+                 Open& o) {
+    int i = 0;
+    for (const Role r : roles) {
+      if (k == names[i]) {
+        keys.present |= 1U << static_cast<unsigned>(i);
+        o.child = r;
+        return true;
+      }
+      ++i;
+    }
+    keys.add_unknown(k);
+    return true;
+  }
+
+  // The role of the value that starts now, its index in its array, and the
+  // triple it is an element of.
+  Role next(std::size_t& index, Triple*& triple) {
+    index = 0;
+    triple = nullptr;
+    if (stack_.empty()) return Role::kTop;
+    Open& o = stack_.back();
+    if (o.object) return o.child;
+    index = o.count++;
+    triple = o.triple;
+    return o.child;
+  }
+
+  Triple* triple_for(Role r) {
+    switch (r) {
+      case Role::kGrid: return &grid_;
+      case Role::kStart: return &start_;
+      case Role::kGoal: return &goal_;
+      case Role::kBoxMin: return &box_.min;
+      case Role::kBoxMax: return &box_.max;
+      case Role::kCell: return &cell_;
+      case Role::kOrigin: return &frame_.origin;
+      default: return nullptr;
+    }
+  }
+
+  // A value of kind `v.kind` begins in role `r`: note its kind (and a
+  // scalar's value) where the checks will look.
+  void begin(Role r, const Scalar& v, std::size_t index, Triple* parent) {
+    if (Triple* t = triple_for(r)) {
+      *t = Triple{};
+      t->kind = v.kind;
+    }
+    switch (r) {
+      case Role::kTop: top_kind_ = v.kind; break;
+      case Role::kName: name_kind_ = v.kind; break;
+      case Role::kObstacles: obstacles_kind_ = v.kind; break;
+      case Role::kBox: box_ = Box{}; box_.kind = v.kind; break;
+      case Role::kCells: cells_kind_ = v.kind; break;
+      case Role::kFrame: frame_ = FrameValue{}; frame_.kind = v.kind; break;
+      case Role::kCellSize: frame_.cell_size = v; break;
+      case Role::kElement:
+        if (index < 3U) parent->e[index] = v;
+        break;
+      default: break;
+    }
+  }
+
+  void end_box(std::size_t index) {
+    if (!obstacles_error_.empty()) return;
+    mpso::CellBox b{};
+    obstacles_error_ = box_shape(box_, index, b);
+    if (obstacles_error_.empty()) s_.boxes.push_back(b);
+  }
+
+  void end_cell(std::size_t index) {
+    if (!cells_error_.empty()) return;
+    int c[3] = {0, 0, 0};
+    if (!quick_triple(cell_, c)) cells_error_ = read_triple(cell_, "cells[" + std::to_string(index) + "]", c);
+    if (cells_error_.empty()) s_.cells.push_back(mpso::Cell{c[0], c[1], c[2]});
+  }
+
+  bool scalar(const Scalar& v) {
+    std::size_t index = 0;
+    Triple* parent = nullptr;
+    const Role r = next(index, parent);
+    begin(r, v, index, parent);
+    if (r == Role::kBox) end_box(index);
+    if (r == Role::kCell) end_cell(index);
+    return true;
+  }
+
+  bool open(Kind kind) {
+    std::size_t index = 0;
+    Triple* parent = nullptr;
+    const Role r = next(index, parent);
+    begin(r, Scalar{kind}, index, parent);
+    Open o{Role::kSkip, kind == Kind::kObject, Role::kSkip, nullptr, 0, index};
+    if (kind == Kind::kObject) {
+      if (r == Role::kTop || r == Role::kBox || r == Role::kFrame) o.role = r;
+      if (r == Role::kCell) end_cell(index);  // not an array: its contents do not matter
+    } else {
+      o.triple = triple_for(r);
+      if (o.triple != nullptr) {
+        o.role = r;
+        o.child = Role::kElement;
+      } else if (r == Role::kObstacles) {
+        o.role = r;
+        o.child = Role::kBox;
+      } else if (r == Role::kCells) {
+        o.role = r;
+        o.child = Role::kCell;
+      } else if (r == Role::kBox) {
+        end_box(index);  // not an object
+      }
+    }
+    stack_.push_back(o);
+    return true;
+  }
+
+  bool close() {
+    const Open o = stack_.back();
+    stack_.pop_back();
+    if (o.triple != nullptr) o.triple->size = o.count;
+    if (o.role == Role::kBox) end_box(o.index);
+    if (o.role == Role::kCell) end_cell(o.index);
+    return true;
+  }
+
+  Scenario& s_;
+  std::vector<Open> stack_;
+  KeyCheck keys_;
+  std::string syntax_;
+  Kind top_kind_ = Kind::kNone, name_kind_ = Kind::kNone, obstacles_kind_ = Kind::kNone, cells_kind_ = Kind::kNone;
+  Keys top_;
+  std::string name_;
+  Triple grid_, start_, goal_, cell_;
+  Box box_;
+  FrameValue frame_;
+  std::string obstacles_error_, cells_error_;
+};
+
+// The file's bytes as the input iterator sax_parse() reads, a buffer at a time.
+class FileBytes {
+ public:
+  explicit FileBytes(InputFile& in) : in_(in), buf_(std::size_t{1} << 16U) {}
+  bool at_end() {
+    if (pos_ == len_) {
+      pos_ = 0;
+      len_ = in_.read(buf_.data(), buf_.size());
+    }
+    return pos_ == len_;
+  }
+  char get() const { return buf_[pos_]; }
+  void advance() { ++pos_; }
+
+ private:
+  InputFile& in_;
+  std::vector<char> buf_;
+  std::size_t pos_ = 0, len_ = 0;
+};
+
+class FileIterator {
+ public:
+  using iterator_category = std::input_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = char;
+
+  FileIterator() = default;  // the end
+  explicit FileIterator(FileBytes* bytes) : bytes_(bytes) {}
+  char operator*() const { return bytes_->get(); }
+  FileIterator& operator++() {
+    bytes_->advance();
+    return *this;
+  }
+  // Only ever compared with the end, as iterator_input_adapter does.
+  bool operator==(const FileIterator& other) const { return ended() == other.ended(); }
+  bool operator!=(const FileIterator& other) const { return !(*this == other); }
+
+ private:
+  bool ended() const { return bytes_ == nullptr || bytes_->at_end(); }
+  FileBytes* bytes_ = nullptr;
+};
+
+// Parses with `parse(reader)` into a scratch Scenario, so that `out` is
+// untouched on failure; every exception (std::bad_alloc above all) becomes
+// the error line. `read_error` names a failed read, which ends the input early.
+template <class Parse>
+std::string run_reader(Scenario& out, Parse&& parse, const std::string* read_error) {
+  try {
+    Scenario s;
+    Reader reader(s);
+    const bool parsed = parse(reader);
+    if (read_error != nullptr && !read_error->empty()) return *read_error;
+    if (!parsed) return reader.syntax_error().empty() ? "malformed JSON" : reader.syntax_error();
+    std::string e = reader.finish();
+    if (e.empty()) out = std::move(s);
+    return e;
+  } catch (const std::bad_alloc&) {
+    return "scenario could not be read: out of memory";
+  } catch (const std::exception& ex) {
+    return std::string("scenario could not be read: ") + ex.what();
+  }
 }
 
 void put_cell(std::ostringstream& o, const mpso::Cell& c) { o << '[' << c.x << ", " << c.y << ", " << c.z << ']'; }
@@ -249,16 +678,23 @@ void put_cell(std::ostringstream& o, const mpso::Cell& c) { o << '[' << c.x << "
 }  // namespace
 
 std::string parse_scenario_json(const std::string& text, Scenario& out) {
-  // Fill a scratch copy so that `out` is untouched on failure.
-  Scenario s;
-  std::string e;
+  return run_reader(out, [&text](Reader& r) { return json::sax_parse(text, &r); }, nullptr);
+}
+
+std::string load_scenario_json(const std::string& path, Scenario& out) {
+  InputFile in;
+  const std::string e = in.open(path, InputKind::kScenarioJson);
+  if (!e.empty()) return e;
+  std::string pe;
   try {
-    e = parse_into(text, s);
-  } catch (const std::exception& ex) {  // e.g. std::bad_alloc on a huge file
-    e = std::string("scenario could not be read: ") + ex.what();
+    FileBytes bytes(in);
+    pe = run_reader(
+        out, [&bytes](Reader& r) { return json::sax_parse(FileIterator(&bytes), FileIterator(), &r); }, &in.error());
+  } catch (const std::bad_alloc&) {
+    pe = "scenario could not be read: out of memory";
   }
-  if (e.empty()) out = std::move(s);
-  return e;
+  if (pe.empty() || pe == in.error()) return pe;
+  return path + ": " + pe;
 }
 
 std::string scenario_to_json(const Scenario& s) {
