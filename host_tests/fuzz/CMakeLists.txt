@@ -55,8 +55,16 @@ function(mpso_fuzz_target name source)
 endfunction()
 
 mpso_fuzz_target(core ${MPSO_FUZZ_DIR}/fuzz_core.cpp mpso::core)
-# The scenario readers (JSON, OctoMap) belong to the host: fuzz them where they are built.
+# The C API: call sequences on its static instances (mpso::c links the core privately).
+mpso_fuzz_target(c_api ${MPSO_FUZZ_DIR}/fuzz_c_api.cpp mpso::c mpso::core)
+# Every reader of the host has its target: scenario JSON, OctoMap, the Moving AI
+# map and scenario files, the mission files (.plan, WPL). Fuzzed where they are built.
 if(TARGET mpso::scenario)
   mpso_fuzz_target(scenario ${MPSO_FUZZ_DIR}/fuzz_scenario.cpp mpso::scenario)
   mpso_fuzz_target(octomap ${MPSO_FUZZ_DIR}/fuzz_octomap.cpp mpso::scenario)
+  mpso_fuzz_target(movingai_map ${MPSO_FUZZ_DIR}/fuzz_movingai_map.cpp mpso::scenario)
+  mpso_fuzz_target(movingai_scen ${MPSO_FUZZ_DIR}/fuzz_movingai_scen.cpp mpso::scenario)
+endif()
+if(TARGET mpso::host_mission)
+  mpso_fuzz_target(mission ${MPSO_FUZZ_DIR}/fuzz_mission.cpp mpso::host_mission)
 endif()

@@ -312,7 +312,7 @@ void run_planner(Input& in, const Grid& g, Planner& pl) {
   // Reachability: the core's proof against an independent flood fill.
   bool reachable = true;
   if (g.contains(s) && g.contains(d) && !g.blocked(s) && !g.blocked(d)) {
-    static Grid scratch;
+    static mpso::ReachScratch<Grid> scratch;
     const Status r = mpso::check_reachable(g, s, d, scratch);
     reachable = brute_reachable(g, s, d);
     require(r == (reachable ? Status::kOk : Status::kUnreachable), "check_reachable() agrees with a flood fill");

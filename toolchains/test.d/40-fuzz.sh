@@ -2,9 +2,12 @@
 # libFuzzer targets (clang, ASan + UBSan, preset "fuzz", build/fuzz), each run
 # for a bounded time from the committed corpus. Fails on any crash, sanitizer
 # report, leak, hang (-timeout per input) or memory blow-up (-rss_limit_mb).
-# MPSO_FUZZ_SECONDS sets the time per target (default 60).
+# Time per target: the core and the first two readers 60 s, the Moving AI and
+# mission readers 20 s each (small formats: coverage stops growing within
+# seconds) and the C API 35 s: 4 min 35 s of fuzzing in all (issue 12 added
+# 95 s, and about a minute of building). MPSO_FUZZ_SECONDS, when set, is the
+# time of every target instead.
 set -euo pipefail
-seconds="${MPSO_FUZZ_SECONDS:-60}"
 root="$(pwd)"
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz -j 2
@@ -14,7 +17,9 @@ src="$root/host_tests/fuzz"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1"
 status=0
-for target in core scenario octomap; do
+for entry in core:60 scenario:60 octomap:60 movingai_map:20 movingai_scen:20 mission:20 c_api:35; do
+  target="${entry%%:*}"
+  seconds="${MPSO_FUZZ_SECONDS:-${entry##*:}}"
   exe="$bin/fuzz_$target"
   if [ ! -x "$exe" ]; then
     echo "fuzz: fuzz_$target was not built (its library is not in this tree): skipped"
