@@ -116,6 +116,8 @@ class Csv {
     f_ << "\n";
     f_.flush();
   }
+  // False once a write failed (a full disk): the run goes on, its exit status says so.
+  bool ok() const { return static_cast<bool>(f_); }
 
  private:
   std::ofstream f_;
@@ -582,7 +584,9 @@ int parse_command_line(int argc, char** argv, Config& cfg) {
                       "OMPL planners run raw and simplified (\"+simplify\": solve() for F of each budget, default "
                       "%.2f, then OMPL's PathSimplifier for the rest of the same budget).\n",
                       kPlanShare);
-  app.footer(mpso_host::capacity_help_line() + share);
+  app.footer(mpso_host::capacity_help_line() + share +
+             "Exit status: 0 done, 1 a violation (a path that fails the independent check, a world that fits no\n"
+             "grid) or a CSV file that could not be written, 2 bad options, no output folder or not enough memory.\n");
   std::vector<std::string> families;
   for (const char* f : kFamilies) families.emplace_back(f);
   const auto count = [](long long hi) { return cli::Integer(0, hi); };
@@ -677,7 +681,7 @@ int parse_command_line(int argc, char** argv, Config& cfg) {
   quick->disable_flag_override();
 
   const cli::Parsed p = cli::parse(app, argc, argv, "argument");
-  if (p.stop && p.exit_code == 0) return std::fputs(p.text.c_str(), stdout) < 0 ? 1 : 0;
+  if (p.stop && p.exit_code == 0) return std::fputs(p.text.c_str(), stdout) < 0 ? 1 : 0;  // and guarded_main's check
   if (p.stop) {
     (void)std::fprintf(stderr, "mpso-bench: %s\n", p.text.c_str());
     return 2;
@@ -714,7 +718,7 @@ int parse_command_line(int argc, char** argv, Config& cfg) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int bench_main(int argc, char** argv) {
   Config cfg;
   const int parsed = parse_command_line(argc, argv, cfg);
   if (parsed >= 0) return parsed;
@@ -728,7 +732,7 @@ int main(int argc, char** argv) {
   std::error_code ec;
   std::filesystem::create_directories(cfg.out, ec);
   if (ec) {
-    std::fprintf(stderr, "mpso-bench: cannot make the output folder %s: %s\n", cfg.out.c_str(), ec.message().c_str());
+    mpso_host::cli::print_error("mpso-bench", "cannot make the output folder " + cfg.out + ": " + ec.message());
     return 2;
   }
   const bool opened =
@@ -741,7 +745,7 @@ int main(int argc, char** argv) {
                      "mpso_time_to_ompl_best_ms,ompl_raw_best,ompl_raw_best_planner,mpso_time_to_ompl_raw_best_ms") &&
       g_memory.open(cfg.out + "/memory.csv", "family,edge,planner,rss_growth_bytes,static_bytes");
   if (!opened) {
-    std::fprintf(stderr, "mpso-bench: cannot write the CSV files in %s\n", cfg.out.c_str());
+    mpso_host::cli::print_error("mpso-bench", "cannot write the CSV files in " + cfg.out);
     return 2;
   }
 
@@ -792,7 +796,7 @@ int main(int argc, char** argv) {
   if (cfg.has("movingai") && cfg.movingai_stride > 0) {
     const std::string map = cfg.movingai_dir + "/A1.3dmap";
     std::string e = mpso_host::load_movingai_map(map, a1);
-    if (e.empty()) e = mpso_host::load_movingai_rows(map + ".3dscen", a1.extent, rows);
+    if (e.empty()) e = mpso_host::load_movingai_rows(map + ".3dscen", map, a1.extent, rows);
     if (e.empty()) {
       for (std::size_t i = 0; i < rows.size(); i += static_cast<std::size_t>(cfg.movingai_stride)) {
         if (cfg.movingai_limit > 0 && picked.size() >= static_cast<std::size_t>(cfg.movingai_limit)) break;
@@ -800,7 +804,7 @@ int main(int argc, char** argv) {
         picked.push_back(i);
       }
     } else {
-      std::fprintf(stderr, "Moving AI family skipped: %s\n", e.c_str());
+      std::fprintf(stderr, "Moving AI family skipped: %s\n", mpso_host::visible(e).c_str());
     }
   }
 
@@ -842,6 +846,12 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
+  if (!g_runs.ok() || !g_anytime.ok() || !g_memory.ok()) {
+    mpso_host::cli::print_error("mpso-bench", "cannot write the CSV files in " + cfg.out + " (are they complete?)");
+    return mpso_host::cli::kExitOutputFailed;
+  }
   std::fprintf(stderr, "wrote %s/{runs,anytime,memory}.csv; %d violations\n", cfg.out.c_str(), g_violations);
   return g_violations == 0 ? 0 : 1;
 }
+
+int main(int argc, char** argv) { return mpso_host::cli::guarded_main("mpso-bench", bench_main, argc, argv); }

@@ -4,7 +4,16 @@
 if(NOT CMAKE_CROSSCOMPILING)
   add_executable(mpso_bench_tests test_grid_search.cpp)
   target_link_libraries(mpso_bench_tests PRIVATE mpso::bench_refs mpso::warnings doctest::doctest)
-  target_compile_definitions(mpso_bench_tests PRIVATE MPSO_MOVINGAI_DIR="${MPSO_MOVINGAI_DIR}")
+  # A missing A1 data set fails the A1 case and the smoke run (a skipped
+  # family is not a pass), unless MPSO_ALLOW_MISSING_MOVINGAI_DATA is ON.
+  option(MPSO_ALLOW_MISSING_MOVINGAI_DATA "Skip, not fail, the Moving AI A1 tests when the data is absent" OFF)
+  if(MPSO_ALLOW_MISSING_MOVINGAI_DATA)
+    set(_mpso_a1_required 0)
+  else()
+    set(_mpso_a1_required 1)
+  endif()
+  target_compile_definitions(mpso_bench_tests PRIVATE MPSO_MOVINGAI_DIR="${MPSO_MOVINGAI_DIR}"
+    MPSO_MOVINGAI_REQUIRED=${_mpso_a1_required})
   add_test(NAME bench_grid_references COMMAND mpso_bench_tests)
   set_tests_properties(bench_grid_references PROPERTIES LABELS "bench;unit")
 
@@ -14,6 +23,9 @@ if(NOT CMAKE_CROSSCOMPILING)
   add_test(NAME bench_smoke
     COMMAND $<TARGET_FILE:mpso-bench> --quick --no-progress --out ${CMAKE_CURRENT_BINARY_DIR}/smoke)
   set_tests_properties(bench_smoke PROPERTIES TIMEOUT 120 LABELS bench)
+  if(_mpso_a1_required)
+    set_tests_properties(bench_smoke PROPERTIES FAIL_REGULAR_EXPRESSION "Moving AI family skipped")
+  endif()
 elseif(TARGET mpso_qemu_bench)
   # Seed 1 of every row; the program exits non-zero if a plan fails, and the
   # output must show the default configuration (tuned + scratch) and the end.

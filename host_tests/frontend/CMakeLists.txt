@@ -6,7 +6,24 @@ set_property(DIRECTORY APPEND PROPERTY LABELS frontend)
 find_package(doctest REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 set(MPSO_FRONTEND_MOVINGAI_DIR "${PROJECT_SOURCE_DIR}/../shared/data/movingai" CACHE PATH
-    "Moving AI A1 map and scenarios for the front end tests (skipped when absent)")
+    "Moving AI A1 map and scenarios for the front end tests (a missing folder fails them)")
+# A missing data set must not pass quietly in CI: the A1 tests are always
+# registered and fail without the files, unless this is ON (then the doctest
+# case skips with a message and the A1 command-line tests are left out).
+option(MPSO_ALLOW_MISSING_MOVINGAI_DATA "Skip, not fail, the Moving AI A1 tests when the data is absent" OFF)
+if(EXISTS ${MPSO_FRONTEND_MOVINGAI_DIR}/A1.3dmap OR NOT MPSO_ALLOW_MISSING_MOVINGAI_DATA)
+  set(MPSO_FRONTEND_MOVINGAI_TESTS ON)
+else()
+  set(MPSO_FRONTEND_MOVINGAI_TESTS OFF)
+endif()
+if(MPSO_ALLOW_MISSING_MOVINGAI_DATA)
+  set(MPSO_MOVINGAI_REQUIRED 0)
+else()
+  set(MPSO_MOVINGAI_REQUIRED 1)
+  # Named for what it guards: some A1 tests expect exit 2 and would pass on a missing file.
+  add_test(NAME frontend_movingai_data_present COMMAND ${CMAKE_COMMAND} -E sha256sum
+    ${MPSO_FRONTEND_MOVINGAI_DIR}/A1.3dmap ${MPSO_FRONTEND_MOVINGAI_DIR}/A1.3dmap.3dscen)
+endif()
 # Issue 2 requires a path on generated worlds too. OFF turns "no_path" there
 # into a skipped test (exit 77) while a planner change is being worked on;
 # an invalid path fails either way, and paper environments always need a path.
@@ -21,7 +38,8 @@ target_include_directories(mpso_frontend_tests SYSTEM PRIVATE ${OCTOMAP_INCLUDE_
 target_link_libraries(mpso_frontend_tests PRIVATE mpso::host_io mpso::scenario ${OCTOMAP_LIBRARIES} mpso::warnings
   doctest::doctest)
 target_compile_definitions(mpso_frontend_tests PRIVATE
-  MPSO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/bench/scenarios" MPSO_MOVINGAI_DIR="${MPSO_FRONTEND_MOVINGAI_DIR}")
+  MPSO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/bench/scenarios" MPSO_MOVINGAI_DIR="${MPSO_FRONTEND_MOVINGAI_DIR}"
+  MPSO_MOVINGAI_REQUIRED=${MPSO_MOVINGAI_REQUIRED})
 add_test(NAME frontend_unit_tests COMMAND mpso_frontend_tests)
 set_tests_properties(frontend_unit_tests PROPERTIES LABELS unit)
 
@@ -64,7 +82,7 @@ cli_test(bad_scen_without_index --expect 2 --one-line-error -- ${PLAN} ${ENV1} -
 cli_test(bad_start_blocked_by_clearance --expect 2 --one-line-error -- ${PLAN} ${DATA}/near_wall.json --clearance 2)
 cli_test(bad_clearance_too_large --expect 2 --one-line-error -- ${PLAN} ${ENV1} --clearance 64)
 cli_test(bad_directory --expect 2 --one-line-error -- ${PLAN} ${SCEN})
-cli_test(bad_svg_unwritable --expect 2 --one-line-error -- ${PLAN} ${ENV1} --svg ${WORK}/no/such/dir/x.svg)
+cli_test(bad_svg_unwritable --expect 1 --one-line-error -- ${PLAN} ${ENV1} --svg ${WORK}/no/such/dir/x.svg)
 cli_test(help --expect 0 -- ${PLAN} --help)
 
 # --- no path: exit 3 --------------------------------------------------------
@@ -124,8 +142,8 @@ cli_test(svg_urban64 --expect 0 --skip-no-path --world ${GEN} urban 64 4 ${WORK}
   --file-contains ${WORK}/urban64.svg "</svg>" -- ${PLAN} ${WORK}/svg-urban-64.json --svg ${WORK}/urban64.svg)
 set_tests_properties(frontend_cli_svg_urban64 PROPERTIES SKIP_RETURN_CODE 77)
 
-# --- Moving AI A1 (only where the data set is) -------------------------------
-if(EXISTS ${MPSO_FRONTEND_MOVINGAI_DIR}/A1.3dmap)
+# --- Moving AI A1 (a missing data set fails, see MPSO_ALLOW_MISSING_MOVINGAI_DATA) ---
+if(MPSO_FRONTEND_MOVINGAI_TESTS)
   set(A1 ${MPSO_FRONTEND_MOVINGAI_DIR}/A1.3dmap)
   cli_test(bad_movingai_without_scen --expect 2 --one-line-error -- ${PLAN} ${A1})
   cli_test(bad_movingai_index_past_end --expect 2 --one-line-error
@@ -236,12 +254,12 @@ cli_test(bad_convert_resolution_for_json --expect 2 --one-line-error
   -- ${CONVERT} ${OCT}/small.json -o ${WORK}/x.json --resolution 0.5)
 cli_test(bad_convert_octomap_to_json_without_start --expect 2 --one-line-error --no-file ${WORK}/nostart.json
   -- ${CONVERT} ${OCT}/small.bt -o ${WORK}/nostart.json)
-cli_test(bad_convert_unwritable --expect 2 --one-line-error -- ${CONVERT} ${OCT}/small.json -o ${WORK}/no/such/dir/x.json)
+cli_test(bad_convert_unwritable --expect 1 --one-line-error -- ${CONVERT} ${OCT}/small.json -o ${WORK}/no/such/dir/x.json)
 # A failed conversion leaves an existing output as it was.
 cli_test(bad_convert_keeps_old_output --expect 2 --one-line-error --keep-file ${WORK}/kept.json "old contents"
   -- ${CONVERT} ${OCT}/truncated.bt ${SG} -o ${WORK}/kept.json)
 cli_test(convert_help --expect 0 --stdout-contains "Usage: mpso-convert" -- ${CONVERT} --help)
-if(EXISTS ${MPSO_FRONTEND_MOVINGAI_DIR}/A1.3dmap)
+if(MPSO_FRONTEND_MOVINGAI_TESTS)
   cli_test(convert_movingai_to_json --expect 0 --file-contains ${WORK}/a1-row1.json "\"name\": \"A1.3dmap#1\""
     -- ${CONVERT} ${A1} --scen ${A1}.3dscen --index 1 -o ${WORK}/a1-row1.json)
 endif()
@@ -259,7 +277,7 @@ foreach(bad blocked wrong_start wrong_length leaves_grid)
 endforeach()
 
 # --- metres, geodesy and mission files (issue 10) ---------------------------
-add_executable(mpso_mission_tests test_main.cpp test_geodesy.cpp test_mission.cpp)
+add_executable(mpso_mission_tests test_main.cpp test_geodesy.cpp test_mission.cpp test_mission_strict.cpp)
 target_link_libraries(mpso_mission_tests PRIVATE
   mpso::host_mission GeographicLib::GeographicLib mpso::warnings doctest::doctest)
 target_compile_definitions(mpso_mission_tests PRIVATE MPSO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/bench/scenarios")
@@ -317,7 +335,7 @@ cli_test(bad_wpl_without_geodetic_origin --expect 2 --one-line-error --no-file $
   -- ${PLAN} ${DATA}/with_frame_no_origin.json --wpl ${WORK}/noorigin.waypoints)
 cli_test(bad_takeoff_without_mission --expect 2 --one-line-error -- ${PLAN} ${FRAMED} --takeoff)
 # An unwritable second file: neither the plan nor the SVG is written.
-cli_test(bad_mission_unwritable_leaves_nothing --expect 2 --one-line-error --no-file ${WORK}/partial.plan
+cli_test(bad_mission_unwritable_leaves_nothing --expect 1 --one-line-error --no-file ${WORK}/partial.plan
   -- ${PLAN} ${FRAMED} --qgc-plan ${WORK}/partial.plan --wpl ${WORK}/no/such/dir/x.waypoints)
 cli_test(no_mission_without_path --expect 3 --no-file ${WORK}/unflyable.plan
   -- ${PLAN} ${FRAMED} --max-climb 5 --qgc-plan ${WORK}/unflyable.plan)

@@ -102,7 +102,9 @@ const char* const kPlanFooter =
     "--qgc-plan and --wpl write the path as a QGroundControl mission (needs a frame with a\n"
     "geodetic_origin); altitudes AMSL (frame 0) or, with --mission-altitude relative, above the start.\n"
     "--json prints one object (\"schema\": \"mpso-result/1\"; port/host/schema/result.schema.json).\n"
-    "Exit status: 0 path found, 2 bad input (nothing written), 3 no path (no_path, unreachable,\n"
+    "A value that begins with '-' is taken only where it is a number (\"--svg --json\" is an error).\n"
+    "Exit status: 0 path found, 1 an output could not be written (a file: none of them is; or standard\n"
+    "output), 2 bad input or not enough memory for it (nothing written), 3 no path (no_path, unreachable,\n"
     "route_over_capacity or not_flyable).\n";
 
 const char* const kConvertFooter =
@@ -113,7 +115,8 @@ const char* const kConvertFooter =
     "  NAME.bt    an OctoMap binary octree, every cell known, cell (x,y,z) the voxel centred at\n"
     "             ((x+0.5) R, (y+0.5) R, (z+0.5) R); R is --resolution (metres), by default the\n"
     "             scenario's cell size.\n"
-    "Exit status: 0 written, 2 bad input (nothing written).\n";
+    "Exit status: 0 written, 1 the output could not be written (nothing written), 2 bad input or not\n"
+    "enough memory for it (nothing written).\n";
 
 // Help and version: the text to print, or the parse error.
 std::string run_parse(CLI::App& app, int argc, char** argv, const char* positional, std::string& print, bool& stop) {

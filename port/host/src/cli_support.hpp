@@ -7,6 +7,10 @@
 // number goes through a validator here first: the whole text must be a
 // decimal number in range, and the validator rewrites it in a form CLI11's
 // own conversion reads back exactly (canonical decimal, or hex for reals).
+//
+// Every tool's main is guarded_main() below: the exit statuses every tool
+// shares, one line on stderr for every error (escaped by visible()), and
+// standard output checked at the end.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -14,15 +18,34 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <new>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "mpso/version.hpp"
+#include "visible_text.hpp"
 
 namespace mpso_host::cli {
 
 inline constexpr const char* kVersion = MPSO_VERSION_STRING;
+
+// The exit statuses every tool shares (mpso-plan adds 3, no path).
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitOutputFailed = 1;  // a file or standard output could not be written
+inline constexpr int kExitBadInput = 2;      // bad arguments or input, or not enough memory for them
+
+// A value from the command line, quoted for a message: visible(), so a
+// newline in it cannot split the line.
+inline std::string in_quotes(const std::string& s) { return "\"" + visible(s) + "\""; }
+
+// The one way an error reaches the user: "TOOL: MESSAGE", one line on stderr.
+inline void print_error(const char* tool, const std::string& message) {
+  const std::string line = std::string(tool) + ": " + visible(message) + "\n";
+  (void)std::fputs(line.c_str(), stderr);  // nothing better to do if stderr fails
+}
 
 // "mpso-plan 0.2.0": what --version prints.
 inline std::string version_line(const char* tool) { return std::string(tool) + " " + kVersion; }
@@ -113,7 +136,7 @@ class Integer : public CLI::Validator {
   Integer(long long lo, long long hi) {
     func_ = [lo, hi](std::string& text) {
       long long v = 0;
-      if (!parse_integer(text, lo, hi, v)) return "\"" + text + "\" is not an integer in " + range_text(lo, hi);
+      if (!parse_integer(text, lo, hi, v)) return in_quotes(text) + " is not an integer in " + range_text(lo, hi);
       text = std::to_string(v);
       return std::string();
     };
@@ -128,9 +151,9 @@ class Real : public CLI::Validator {
   Real(double lo, double hi, const std::string& unit) {
     func_ = [lo, hi, unit](std::string& text) {
       double v = 0.0;
-      if (!parse_real(text, v)) return "\"" + text + "\" is not a number" + (unit.empty() ? "" : " of " + unit);
+      if (!parse_real(text, v)) return in_quotes(text) + " is not a number" + (unit.empty() ? "" : " of " + unit);
       if (!(v >= lo && v <= hi)) {
-        return "\"" + text + "\" is outside [" + number_text(lo) + ", " + number_text(hi) + "]" +
+        return in_quotes(text) + " is outside [" + number_text(lo) + ", " + number_text(hi) + "]" +
                (unit.empty() ? "" : " " + unit);
       }
       char buf[48];
@@ -147,7 +170,7 @@ class Reals : public CLI::Validator {
   Reals(int n, const std::string& what) {
     func_ = [n, what](std::string& text) {
       std::vector<double> v(static_cast<std::size_t>(n));
-      if (!parse_reals(text, n, v.data())) return "\"" + text + "\" is not " + what;
+      if (!parse_reals(text, n, v.data())) return in_quotes(text) + " is not " + what;
       return std::string();
     };
   }
@@ -164,7 +187,7 @@ class IntegerList : public CLI::Validator {
               text, [&](const std::string& part) { return parse_integer(part, lo, hi, v); }, bad)) {
         return std::string();
       }
-      return "\"" + bad + "\" is not an integer in " + range_text(lo, hi) + " (a list: 25,64,128)";
+      return in_quotes(bad) + " is not an integer in " + range_text(lo, hi) + " (a list: 25,64,128)";
     };
   }
 };
@@ -180,7 +203,7 @@ class RealList : public CLI::Validator {
         return parse_real(part, v) && v >= lo && v <= hi;
       };
       if (!find_bad_part(text, ok, bad)) return std::string();
-      return "\"" + bad + "\" is not a number of " + unit + " in [" + number_text(lo) + ", " + number_text(hi) +
+      return in_quotes(bad) + " is not a number of " + unit + " in [" + number_text(lo) + ", " + number_text(hi) +
              "] (a list: 1,10,100)";
     };
   }
@@ -225,7 +248,7 @@ class OneOf : public CLI::Validator {
       for (const std::string& w : words) {
         if (w == text) return std::string();
       }
-      return "unknown " + what + " \"" + text + "\" (" + join(words) + ")";
+      return "unknown " + what + " " + in_quotes(text) + " (" + join(words) + ")";
     };
   }
 };
@@ -243,18 +266,51 @@ class WordList : public CLI::Validator {
         return false;
       };
       if (!find_bad_part(text, known, bad)) return std::string();
-      return "\"" + bad + "\" is none of " + join(words);
+      return in_quotes(bad) + " is none of " + join(words);
     };
   }
 };
 
-// A file name that is not empty.
+// A file name that is not empty and does not begin with '-': "--svg --json"
+// must not write a file named "--json", and "--svg -" would suggest standard
+// output, which --svg does not write (a file named so: ./-name).
 class FileName : public CLI::Validator {
  public:
   FileName() {
-    func_ = [](std::string& text) { return text.empty() ? std::string("needs a file name") : std::string(); };
+    func_ = [](std::string& text) {
+      if (text.empty()) return std::string("needs a file name");
+      if (text[0] == '-') return in_quotes(text) + " is not a file name (one that begins with '-': ./" + visible(text) + ")";
+      return std::string();
+    };
   }
 };
+
+// True when a command-line word is an option, not a value: "-x", "--json";
+// a lone "-" (standard input) and a negative number ("-1", "-.5,2,3") are values.
+inline bool looks_like_option(const std::string& word) {
+  if (word.size() < 2 || word[0] != '-') return false;
+  const char c = word[1];
+  return !((c >= '0' && c <= '9') || c == '.');
+}
+
+// CLI11 takes the word after an option that needs a value whatever it is, so
+// "--svg --json" would write a file named "--json" and "--scen --index 3"
+// would read one. The first such option, as a message; "" when there is none.
+inline std::string option_taken_as_value(const CLI::App& app, int argc, char** argv) {
+  for (int i = 1; i + 1 < argc; ++i) {
+    const std::string word = argv[i];
+    if (word == "--") break;  // the rest are positionals
+    if (word.size() < 2 || word[0] != '-' || word.find('=') != std::string::npos) continue;
+    const CLI::Option* o = app.get_option_no_throw(word);
+    if (o == nullptr || o->get_items_expected_max() == 0) continue;  // unknown (CLI11 says so), or a flag
+    const std::string value = argv[i + 1];
+    if (looks_like_option(value)) {
+      return word + " needs a value, not the option " + in_quotes(value);
+    }
+    ++i;  // the value, whatever it says
+  }
+  return {};
+}
 
 // Any message as one line: CLI11's own texts may span lines.
 inline std::string one_line(const std::string& s) {
@@ -282,6 +338,12 @@ struct Parsed {
 // version line. `what_positional` names the positional for "unexpected argument" messages.
 inline Parsed parse(CLI::App& app, int argc, char** argv, const std::string& what_positional) {
   Parsed p;
+  p.text = option_taken_as_value(app, argc, argv);
+  if (!p.text.empty()) {
+    p.stop = true;
+    p.exit_code = kExitBadInput;
+    return p;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -300,9 +362,9 @@ inline Parsed parse(CLI::App& app, int argc, char** argv, const std::string& wha
     if (extra.empty()) {
       p.text = one_line(e.what());
     } else if (extra.front().size() > 1 && extra.front()[0] == '-') {
-      p.text = "unknown option " + extra.front() + " (see --help)";
+      p.text = "unknown option " + visible(extra.front()) + " (see --help)";
     } else {
-      p.text = "unexpected argument \"" + extra.front() + "\": only one " + what_positional + " is taken";
+      p.text = "unexpected argument " + in_quotes(extra.front()) + ": only one " + what_positional + " is taken";
     }
   } catch (const CLI::ArgumentMismatch& e) {
     p.stop = true;
@@ -328,6 +390,91 @@ inline Parsed parse(CLI::App& app, int argc, char** argv, const std::string& wha
     p.text = one_line(e.what());
   }
   return p;
+}
+
+namespace detail {
+inline const char* g_tool = "mpso";
+
+// "TOOL: WHAT[: DETAIL]" with no allocation: it may be what failed. The
+// detail (an exception's text) is escaped byte by byte, all but printable
+// ASCII as \xHH: visible() would allocate.
+inline void put_line(const char* what, const char* detail = nullptr) {
+  (void)std::fputs(g_tool, stderr);
+  (void)std::fputs(": ", stderr);
+  (void)std::fputs(what, stderr);
+  if (detail != nullptr) {
+    (void)std::fputs(": ", stderr);
+    for (const char* c = detail; *c != '\0'; ++c) {
+      const auto b = static_cast<unsigned char>(*c);
+      if (b >= 0x20U && b < 0x7FU) {
+        (void)std::fputc(b, stderr);
+      } else {
+        (void)std::fprintf(stderr, "\\x%02x", static_cast<unsigned>(b));
+      }
+    }
+  }
+  (void)std::fputs("\n", stderr);
+}
+
+// An exception that leaves a noexcept function (a destructor, as the JSON
+// library's under memory pressure) or is thrown while another is in flight
+// ends in std::terminate, not in main's catch: still one line and exit 2,
+// never an abort (134).
+[[noreturn]] inline void on_terminate() noexcept {
+  const char* what = "internal error";
+  const char* detail = nullptr;
+  try {
+    if (const std::exception_ptr e = std::current_exception()) std::rethrow_exception(e);
+  } catch (const std::bad_alloc&) {
+    what = "out of memory";
+  } catch (const std::exception& ex) {
+    detail = ex.what();
+  } catch (...) {
+  }
+  put_line(what, detail);
+  std::_Exit(kExitBadInput);
+}
+}  // namespace detail
+
+// Standard output at the end of a run: a result that did not reach its reader
+// must not look like success, and a full disk or a failed close shows only at
+// the flush or the close, not at printf. Returns `code`, or
+// kExitOutputFailed after one line on stderr.
+inline int finish_stdout(const char* tool, int code) {
+  errno = 0;
+  const bool flush_failed = std::fflush(stdout) != 0;
+  const int err = flush_failed ? errno : 0;  // an earlier write's error is gone by now
+  const bool failed = flush_failed || std::ferror(stdout) != 0;
+  if (std::fclose(stdout) != 0 || failed) {
+    const int e = failed ? err : errno;
+    try {
+      print_error(tool, std::string("cannot write to standard output") + (e != 0 ? std::string(": ") + std::strerror(e) : ""));
+    } catch (...) {
+      detail::put_line("cannot write to standard output");
+    }
+    return kExitOutputFailed;
+  }
+  return code;
+}
+
+// Every tool's main: runs `run`, turns any exception (std::bad_alloc above
+// all: an input may claim more memory than there is) into one line and exit
+// 2, and checks standard output at the end (finish_stdout).
+template <class Run>
+int guarded_main(const char* tool, Run run, int argc, char** argv) {
+  detail::g_tool = tool;
+  std::set_terminate(detail::on_terminate);
+  int code = kExitBadInput;
+  try {
+    code = run(argc, argv);
+  } catch (const std::bad_alloc&) {
+    detail::put_line("out of memory");
+  } catch (const std::exception& ex) {
+    detail::put_line("internal error", ex.what());
+  } catch (...) {
+    detail::put_line("internal error");
+  }
+  return finish_stdout(tool, code);
 }
 
 }  // namespace mpso_host::cli

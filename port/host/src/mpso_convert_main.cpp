@@ -3,13 +3,14 @@
 // a scenario as an OctoMap .bt (--help, from cli_options.cpp, has the
 // conventions); INPUT "-" is a JSON scenario on standard input. The output is
 // written to a temporary file beside it and renamed, so a failure leaves no
-// partial file. Exit 0 written, 2 bad input or an output that cannot be
-// written (one line on stderr, nothing written).
+// partial file. Exit 0 written, 1 the output could not be written, 2 bad
+// input or not enough memory (one line on stderr, nothing written).
 #include <cstdio>
 #include <exception>
 #include <string>
 
 #include "cli_options.hpp"
+#include "cli_support.hpp"
 #include "map_input.hpp"
 #include "mpso_host/atomic_file.hpp"
 #include "mpso_host/octomap.hpp"
@@ -17,11 +18,13 @@
 
 namespace {
 
-constexpr int kExitWritten = 0;
-constexpr int kExitBadInput = 2;
+constexpr const char* kTool = "mpso-convert";
+constexpr int kExitWritten = mpso_host::cli::kExitOk;
+constexpr int kExitOutputFailed = mpso_host::cli::kExitOutputFailed;
+constexpr int kExitBadInput = mpso_host::cli::kExitBadInput;
 
 int fail(int code, const std::string& message) {
-  (void)std::fprintf(stderr, "mpso-convert: %s\n", message.c_str());  // nothing better to do if stderr fails
+  mpso_host::cli::print_error(kTool, message);
   return code;
 }
 
@@ -29,8 +32,9 @@ int run(int argc, char** argv) {
   mpso_host::ConvertOptions opt;
   const std::string cli_error = mpso_host::parse_convert_cli(argc, argv, opt);
   if (!cli_error.empty()) return fail(kExitBadInput, cli_error);
-  if (!opt.print.empty()) {  // --help, --version
-    return std::fputs(opt.print.c_str(), stdout) < 0 || std::fflush(stdout) != 0 ? 1 : kExitWritten;
+  if (!opt.print.empty()) {  // --help, --version; guarded_main checks that they arrived
+    (void)std::fputs(opt.print.c_str(), stdout);
+    return kExitWritten;
   }
   const bool to_json = mpso_host::has_suffix(opt.output, ".json");
   if (!to_json && !mpso_host::has_suffix(opt.output, ".bt")) {
@@ -56,20 +60,10 @@ int run(int argc, char** argv) {
     if (!oe.empty()) return fail(kExitBadInput, mpso_host::input_name(opt.map) + ": " + oe);
   }
   const std::string we = mpso_host::write_file_atomic(opt.output, content);
-  if (!we.empty()) return fail(kExitBadInput, we);
+  if (!we.empty()) return fail(kExitOutputFailed, we);
   return kExitWritten;
 }
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  // Host code may throw internally (allocation, streams); the user gets a line, not an abort.
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& ex) {
-    (void)std::fprintf(stderr, "mpso-convert: internal error: %s\n", ex.what());
-  } catch (...) {
-    (void)std::fprintf(stderr, "mpso-convert: internal error\n");
-  }
-  return 1;
-}
+int main(int argc, char** argv) { return mpso_host::cli::guarded_main(kTool, run, argc, argv); }

@@ -1,6 +1,8 @@
 // mpso-plan: reads a scenario, proves the goal reachable, runs the MPSO and
 // reports the path (human summary, --json, --svg). Exit status 0 path,
-// 2 bad input, 3 no path. Every error reaches the user as one line on stderr.
+// 1 an output could not be written, 2 bad input (or not enough memory for
+// it), 3 no path. Every error reaches the user as one line on stderr, its
+// control characters escaped (visible_text.hpp), as is the summary's name.
 // The command line is cli_options.cpp (CLI11); "-" reads the scenario from
 // standard input; the result JSON is result.hpp's (schema mpso-result/1).
 #include <cmath>
@@ -11,6 +13,7 @@
 #include <vector>
 
 #include "cli_options.hpp"
+#include "cli_support.hpp"
 #include "map_input.hpp"
 #include "mpso/mpso.hpp"
 #include "mpso_host/atomic_file.hpp"
@@ -24,12 +27,16 @@
 
 namespace {
 
-constexpr int kExitPath = 0;
-constexpr int kExitBadInput = 2;
+constexpr const char* kTool = "mpso-plan";
+constexpr int kExitPath = mpso_host::cli::kExitOk;
+constexpr int kExitOutputFailed = mpso_host::cli::kExitOutputFailed;
+constexpr int kExitBadInput = mpso_host::cli::kExitBadInput;
 constexpr int kExitNoPath = 3;
 
+void warn(const std::string& message) { mpso_host::cli::print_error(kTool, message); }
+
 int bad_input(const std::string& message) {
-  (void)std::fprintf(stderr, "mpso-plan: %s\n", message.c_str());  // nothing better to do if stderr fails
+  warn(message);
   return kExitBadInput;
 }
 
@@ -65,8 +72,9 @@ float straight_line(const mpso_host::Scenario& s) {
 void print_summary(const mpso_host::CliOptions& opt, const mpso_host::Scenario& s, const mpso::Params& p,
                    const mpso_host::RunOutcome& o) {
   using mpso_host::format_float;
-  std::printf("scenario    %s (%dx%dx%d, %zu boxes, %zu cells), grid capacity %s\n", s.name.c_str(), s.extent[0],
-              s.extent[1], s.extent[2], s.boxes.size(), s.cells.size(), o.capacity.c_str());
+  std::printf("scenario    %s (%dx%dx%d, %zu boxes, %zu cells), grid capacity %s\n",
+              mpso_host::visible(s.name).c_str(), s.extent[0], s.extent[1], s.extent[2], s.boxes.size(),
+              s.cells.size(), o.capacity.c_str());
   std::printf("preset      %s, seed %u, %u particles, %u waypoints", opt.preset.c_str(), opt.seed,
               static_cast<unsigned>(p.particles), static_cast<unsigned>(p.waypoints));
   if (o.waypoints > p.waypoints) std::printf(" (%d for the guide route's turns)", o.waypoints);
@@ -124,8 +132,9 @@ int run(int argc, char** argv) {
   mpso_host::CliOptions opt;
   const std::string cli_error = mpso_host::parse_cli(argc, argv, opt);
   if (!cli_error.empty()) return bad_input(cli_error);
-  if (!opt.print.empty()) {  // --help, --version
-    return std::fputs(opt.print.c_str(), stdout) < 0 || std::fflush(stdout) != 0 ? 1 : kExitPath;
+  if (!opt.print.empty()) {  // --help, --version; guarded_main checks that they arrived
+    (void)std::fputs(opt.print.c_str(), stdout);
+    return kExitPath;
   }
   const std::string input = mpso_host::input_name(opt.map);
 
@@ -193,8 +202,8 @@ int run(int argc, char** argv) {
                         st == mpso::Status::kUnreachable || st == mpso::Status::kRouteOverCapacity ||
                         st == mpso::Status::kNotFlyable;
   if (st == mpso::Status::kRouteOverCapacity) {
-    (void)std::fprintf(stderr, "mpso-plan: %s: the guide route has %d turning points, this build holds %d waypoints\n",
-                       mpso::status_message(st), outcome.guide_turns, mpso_host::kMaxWaypoints);
+    warn(std::string(mpso::status_message(st)) + ": the guide route has " + std::to_string(outcome.guide_turns) +
+         " turning points, this build holds " + std::to_string(mpso_host::kMaxWaypoints) + " waypoints");
   }
   if (!searched) {
     std::string m = mpso::status_message(st);
@@ -215,8 +224,9 @@ int run(int argc, char** argv) {
   if (!frame_error.empty()) return bad_input(input + ": " + frame_error);
 
   if (st == mpso::Status::kNotFlyable) {
-    (void)std::fprintf(stderr, "mpso-plan: %s (limits: climb %g, descent %g, turn %g degrees; 0 = none)\n",
-                       mpso::status_message(st), opt.max_climb, opt.max_descent, opt.max_turn);
+    warn(std::string(mpso::status_message(st)) + " (limits: climb " + mpso_host::cli::number_text(opt.max_climb) +
+         ", descent " + mpso_host::cli::number_text(opt.max_descent) + ", turn " +
+         mpso_host::cli::number_text(opt.max_turn) + " degrees; 0 = none)");
   }
 
   // Every output file is built first and written all or none.
@@ -238,16 +248,16 @@ int run(int argc, char** argv) {
     const std::string me = mpso_host::mission_files(mo, scenario.frame, outcome.result, files);
     if (!me.empty()) return bad_input(me);
   } else if (mission) {
-    (void)std::fprintf(stderr, "mpso-plan: no mission written: %s\n", mpso::status_name(st));
+    warn(std::string("no mission written: ") + mpso::status_name(st));
   }
   const std::string we = mpso_host::write_files_atomic(files);
-  if (!we.empty()) return bad_input(we);
+  if (!we.empty()) {
+    warn(we);
+    return kExitOutputFailed;
+  }
+  // Standard output, summary or JSON, is checked by guarded_main at the end.
   if (opt.json) {
-    // A result that did not reach its reader must not look like success.
-    if (std::fputs(mpso_host::result_to_json(outcome.result).c_str(), stdout) < 0 || std::fflush(stdout) != 0) {
-      (void)std::fprintf(stderr, "mpso-plan: cannot write the result to stdout\n");
-      return 1;
-    }
+    (void)std::fputs(mpso_host::result_to_json(outcome.result).c_str(), stdout);
   } else {
     print_summary(opt, scenario, params, outcome);
     if (optimal > 0.0) std::printf("moving ai   optimal grid length %.8g\n", optimal);
@@ -257,14 +267,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  // Host code may throw internally (allocation, streams); the user gets a line, not an abort.
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& ex) {
-    (void)std::fprintf(stderr, "mpso-plan: internal error: %s\n", ex.what());
-  } catch (...) {
-    (void)std::fprintf(stderr, "mpso-plan: internal error\n");
-  }
-  return 1;  // not the user's input: neither 2 nor 3
-}
+int main(int argc, char** argv) { return mpso_host::cli::guarded_main(kTool, run, argc, argv); }

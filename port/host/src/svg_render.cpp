@@ -28,6 +28,7 @@
 
 #include "mpso_host/flight_profile.hpp"
 #include "mpso_host/svg.hpp"
+#include "visible_text.hpp"
 
 namespace mpso_host {
 namespace {
@@ -54,7 +55,10 @@ std::string num(double v, int decimals = 1) {
   return s == "-0" ? "0" : s;
 }
 
-std::string esc(const std::string& t) {
+// Every text of the picture: visible() first, since XML 1.0 forbids most
+// control characters even as references (a scenario name may hold any).
+std::string esc(const std::string& raw) {
+  const std::string t = visible(raw);
   std::string o;
   for (const char c : t) {
     if (c == '&') o += "&amp;";
