@@ -1,7 +1,7 @@
 // One planning run on a grid of compile-time capacity, and the choice of the
 // smallest compiled capacity that holds a scenario.
 //
-// The grids, the reachability scratch grid and the planner live in static
+// The grids, the reachability scratch and the planner live in static
 // storage, one set per capacity: the Moving AI A1 map alone is 11 MB of bits
 // per grid (world, reachability proof, and the guide's two label planes),
 // far beyond any stack, and a fixed set of sizes is what a target would have.

@@ -1,8 +1,8 @@
 /* C interface of the MPSO planner for flight software written in C.
  *
  * Fixed-size, statically allocated instances: MPSO_C_INSTANCES planners, each
- * with its own occupancy grid of MPSO_C_GRID_X x _Y x _Z cells, a scratch grid
- * for the reachability proof, the guide scratch (two bit planes, lent to every
+ * with its own occupancy grid of MPSO_C_GRID_X x _Y x _Z cells, a reachability
+ * scratch (one bit plane and 1/31 of a plane of marks) for the proof, the guide scratch (two bit planes, lent to every
  * search, as on the host), MPSO_C_MAX_PARTICLES particles of up to
  * MPSO_C_MAX_WAYPOINTS waypoints. The capacities are macros an integrator may
  * define (the same values for mpso_c.cpp and every file that includes this
