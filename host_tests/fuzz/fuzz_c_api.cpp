@@ -44,16 +44,13 @@
 #endif
 
 
+const char* const mpso_fuzz::kTargetName = "fuzz_c_api";
+
 namespace {
 
 using mpso_fuzz::Input;
 
-void require(bool ok, const char* what) {
-  if (ok) return;
-  std::fprintf(stderr, "fuzz_c_api: invariant violated: %s\n", what);
-  std::fflush(stderr);
-  std::abort();
-}
+using mpso_fuzz::require;
 
 // ---- adapter: the only code that knows the status functions' parameter type.
 // With `int` (issue 12) any int is passed; with the older `mpso_status` only

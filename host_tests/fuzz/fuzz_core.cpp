@@ -40,6 +40,8 @@
 #define MPSO_FUZZ_GUIDE 1
 #endif
 
+const char* const mpso_fuzz::kTargetName = "fuzz_core";
+
 namespace {
 
 using mpso::Cell;
@@ -54,12 +56,7 @@ using OddGrid = mpso::OccupancyGrid<7, 5, 3>;
 using BigPlanner = mpso::Planner<BigGrid, 12, 10>;
 using OddPlanner = mpso::Planner<OddGrid, 4, 3>;
 
-void require(bool ok, const char* what) {
-  if (ok) return;
-  std::fprintf(stderr, "fuzz_core: invariant violated: %s\n", what);
-  std::fflush(stderr);
-  std::abort();
-}
+using mpso_fuzz::require;
 
 // MPSO_FUZZ_TRACE=1 in the environment prints what each input did (for
 // writing seeds and reading crashes).

@@ -5,10 +5,23 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 
 namespace mpso_fuzz {
+
+// The target's name for its messages: each target defines it once.
+extern const char* const kTargetName;
+
+// A broken invariant is the fuzzer's crash: one line naming it, then abort.
+inline void require(bool ok, const char* what) {
+  if (ok) return;
+  std::fprintf(stderr, "%s: invariant violated: %s\n", kTargetName, what);
+  std::fflush(stderr);
+  std::abort();
+}
 
 class Input {
  public:

@@ -14,16 +14,14 @@
 #include <cstdlib>
 #include <string>
 
+#include "fuzz_input.hpp"
 #include "mpso_host/mission.hpp"
+
+const char* const mpso_fuzz::kTargetName = "fuzz_mission";
 
 namespace {
 
-void require(bool ok, const char* what) {
-  if (ok) return;
-  std::fprintf(stderr, "fuzz_mission: invariant violated: %s\n", what);
-  std::fflush(stderr);
-  std::abort();
-}
+using mpso_fuzz::require;
 
 bool same_number(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
 

@@ -12,17 +12,15 @@
 #include <cstdlib>
 #include <string>
 
+#include "fuzz_input.hpp"
 #include "mpso/mpso.hpp"
 #include "mpso_host/scenario.hpp"
 
+const char* const mpso_fuzz::kTargetName = "fuzz_scenario";
+
 namespace {
 
-void require(bool ok, const char* what) {
-  if (ok) return;
-  std::fprintf(stderr, "fuzz_scenario: invariant violated: %s\n", what);
-  std::fflush(stderr);
-  std::abort();
-}
+using mpso_fuzz::require;
 
 bool inside(const mpso::Cell& c, const int e[3]) {
   return c.x >= 0 && c.y >= 0 && c.z >= 0 && c.x < e[0] && c.y < e[1] && c.z < e[2];

@@ -7,30 +7,13 @@ committed; rerun only when the input layout of fuzz_c_api.cpp changes.
 import os
 import struct
 
+import seed_writer
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 CAP = 25  # MPSO_C_GRID_X/Y/Z of the default build
 
 
-class W:
-    def __init__(self):
-        self.b = bytearray()
-
-    def u8(self, v):
-        self.b.append(v & 0xFF)
-        return self
-
-    def u16(self, v):
-        self.b += struct.pack("<H", v & 0xFFFF)
-        return self
-
-    def u32(self, v):
-        self.b += struct.pack("<I", v & 0xFFFFFFFF)
-        return self
-
-    def rng(self, lo, hi, v):  # Input::range(lo, hi) yields v
-        assert lo <= v <= hi
-        return self.u16(v - lo)
-
+class W(seed_writer.W):
     def coord(self, v):  # coord(): a tag byte, then range(-2, CAP + 2)
         return self.u8(0).rng(-2, CAP + 2, v)
 

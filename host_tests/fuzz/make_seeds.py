@@ -7,29 +7,12 @@ committed; rerun only when the input layout of fuzz_core.cpp changes.
 import os
 import struct
 
+import seed_writer
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
-class W:
-    def __init__(self):
-        self.b = bytearray()
-
-    def u8(self, v):
-        self.b.append(v & 0xFF)
-        return self
-
-    def u16(self, v):
-        self.b += struct.pack("<H", v & 0xFFFF)
-        return self
-
-    def u32(self, v):
-        self.b += struct.pack("<I", v & 0xFFFFFFFF)
-        return self
-
-    def rng(self, lo, hi, v):  # Input::range(lo, hi) yields v
-        assert lo <= v <= hi
-        return self.u16(v - lo)
-
+class W(seed_writer.W):
     def coord(self, cap, v):  # read_coord: tag byte, then range(-3, cap + 3)
         return self.u8(0).rng(-3, cap + 3, v)
 
@@ -135,8 +118,8 @@ planner(w, ODD, (0, 0, 0), (6, 4, 2), 1, 5, 4, 3, 4, 3)
 seeds["inflate-over"] = bytes(w.b)
 
 
-# --- inputs of known core bugs, replayed with the pending checks (README.md) ---
-pending = {}
+# --- inputs of core bugs found and fixed, replayed forever (regressions/core, README.md) ---
+fixed = {}
 
 # step(1) all the way with refinement on: every unit must be one evaluation
 # (found double-counted during development of this fuzzer; fixed in 700cdde).
@@ -152,7 +135,7 @@ w.u8(0xF0).u32(0x7FFFFFFF)
 for _ in range(5):
     w.u8(0).rng(-256, 7 * 256, 300)
 w.u8(0)
-pending["f3-lattice-overflow"] = bytes(w.b)
+fixed["f3-lattice-overflow"] = bytes(w.b)
 
 out = os.path.join(HERE, "corpus", "core")
 os.makedirs(out, exist_ok=True)
@@ -161,9 +144,9 @@ for name, data in seeds.items():
         f.write(data)
 print(f"wrote {len(seeds)} seeds to {out}")
 
-out = os.path.join(HERE, "regressions", "pending", "core")
+out = os.path.join(HERE, "regressions", "core")
 os.makedirs(out, exist_ok=True)
-for name, data in pending.items():
+for name, data in fixed.items():
     with open(os.path.join(out, name), "wb") as f:
         f.write(data)
-print(f"wrote {len(pending)} pending regressions to {out}")
+print(f"wrote {len(fixed)} regressions to {out}")
