@@ -23,6 +23,9 @@ using Planner = mpso::Planner<Grid, 10, 8>;
 // Static storage: the planner and grids are too big for a target's test stack.
 Grid g_grid;
 mpso::ReachScratch<Grid> g_scratch;
+// One guide scratch for every test that lends one: the suite also runs on a
+// 128 KB target (stm32f405), where a copy per test does not fit.
+Planner::Scratch g_guide_scratch;
 Planner g_planner;
 Planner g_other;
 
@@ -241,7 +244,7 @@ TEST_CASE("a sealed goal ends in no path, never in a blocked path reported valid
 }
 
 TEST_CASE("with guide scratch: walls with small windows are crossed, a sealed goal is proven unreachable") {
-  static Planner::Scratch scratch;
+  Planner::Scratch& scratch = g_guide_scratch;
   const mpso::Cell s{2, 2, 2}, d{22, 22, 22};
   const mpso::Params p = mpso::tuned_preset();
   for (std::uint32_t world = 1; world <= 5; ++world) {
@@ -269,7 +272,7 @@ TEST_CASE("with guide scratch: walls with small windows are crossed, a sealed go
 }
 
 TEST_CASE("with guide scratch: paper environments give valid, shorter paths for every seed") {
-  static Planner::Scratch scratch;
+  Planner::Scratch& scratch = g_guide_scratch;
   const mpso::EnvironmentSpec* envs[] = {&mpso::kPaperEnv1, &mpso::kPaperEnv2};
   for (const mpso::EnvironmentSpec* env : envs) {
     REQUIRE(mpso::load_environment(*env, g_grid) == mpso::Status::kOk);
@@ -352,7 +355,7 @@ TEST_CASE("a grid written during the search ends it with kGridChanged, never kOk
 }
 
 TEST_CASE("an obstacle on the best path at any moment of any search never ends in kOk") {
-  static Planner::Scratch scratch;
+  Planner::Scratch& scratch = g_guide_scratch;
   const mpso::Cell s = mpso::kPaperEnv1.start, d = mpso::kPaperEnv1.goal;
   const mpso::Params presets[] = {mpso::paper_preset(), mpso::tuned_preset()};
   int edited = 0;
@@ -377,7 +380,7 @@ TEST_CASE("an obstacle on the best path at any moment of any search never ends i
 }
 
 TEST_CASE("a refused start() clears the last search's progress") {
-  static Planner::Scratch scratch;
+  Planner::Scratch& scratch = g_guide_scratch;
   REQUIRE(mpso::load_environment(mpso::kPaperEnv2, g_grid) == mpso::Status::kOk);
   const mpso::Cell s = mpso::kPaperEnv2.start, d = mpso::kPaperEnv2.goal;
   mpso::Params p = mpso::tuned_preset();
