@@ -23,8 +23,11 @@ using WideGrid = mpso::OccupancyGrid<70, 6, 5>;
 template <class G, int kEx, int kEy, int kEz>
 struct Reference {
   static constexpr std::size_t kCells = static_cast<std::size_t>(kEx) * kEy * kEz;
-  int dist[kCells];
-  int queue[kCells];
+  // 16 bits (the worlds have fewer cells than that): the suite also runs on a
+  // 128 KB target (stm32f405), whose heap the doctest registry needs.
+  static_assert(kCells < 32768U, "cell indices and distances must fit int16");
+  std::int16_t dist[kCells];
+  std::int16_t queue[kCells];
   static int at(int x, int y, int z) { return (z * kEy + y) * kEx + x; }
 
   // A move is allowed when every cell of its bounding box is free.
@@ -37,10 +40,10 @@ struct Reference {
   }
 
   int distance(const G& g, const mpso::Cell& from, const mpso::Cell& to, bool all_moves) {
-    for (int& d : dist) d = -1;
+    for (std::int16_t& d : dist) d = -1;
     int head = 0, tail = 0;
     dist[at(from.x, from.y, from.z)] = 0;
-    queue[tail++] = at(from.x, from.y, from.z);
+    queue[tail++] = static_cast<std::int16_t>(at(from.x, from.y, from.z));
     while (head < tail) {
       const int i = queue[head++];
       const mpso::Cell c{i % kEx, (i / kEx) % kEy, i / (kEx * kEy)};
@@ -51,8 +54,8 @@ struct Reference {
             if (axes == 0 || (!all_moves && axes > 1) || !move_free(g, c, dx, dy, dz)) continue;
             const int j = at(c.x + dx, c.y + dy, c.z + dz);
             if (dist[j] >= 0) continue;
-            dist[j] = dist[i] + 1;
-            queue[tail++] = j;
+            dist[j] = static_cast<std::int16_t>(dist[i] + 1);
+            queue[tail++] = static_cast<std::int16_t>(j);
           }
     }
     return dist[at(to.x, to.y, to.z)];
