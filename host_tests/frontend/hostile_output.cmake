@@ -60,8 +60,11 @@ add_test(NAME frontend_output_control_characters
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ctrl_chars.sh ${PLAN} ${CONVERT} ${GEN} ${WORK})
 
 # --- allocation failures: exit 2 with one line, never an abort ----------------
-add_test(NAME frontend_output_out_of_memory
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/oom_sweep.sh ${PLAN} ${WORK})
+# Not in sanitized builds: their shadow memory fits no address-space limit.
+if(NOT MPSO_SANITIZED)
+  add_test(NAME frontend_output_out_of_memory
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/oom_sweep.sh ${PLAN} ${WORK})
+endif()
 
 # --- kill -9 at random moments: every output absent or complete ---------------
 add_test(NAME frontend_output_kill_9
