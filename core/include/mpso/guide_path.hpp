@@ -163,8 +163,8 @@ class GuideWave {
     // Candidates: the words next to an active one (a dilation of the active
     // marks, bit-parallel over the mark words), then each computed once. The
     // active marks are rebuilt for the words this layer labels.
-    std::uint64_t work = 0U;
-    const std::size_t candidates = candidates_around_active(work);
+    std::uint64_t visits = 0U;
+    const std::size_t candidates = candidates_around_active(visits);
     const Word lx = (from & 1U) != 0U ? Word{0} : ~Word{0};  // label `from` = (low ^ lx) & (high ^ hx)
     const Word hx = (from & 2U) != 0U ? Word{0} : ~Word{0};
     bool grew = false;
@@ -174,12 +174,12 @@ class GuideWave {
       const std::size_t m = s_->candidate_list[c];
       Word bits = s_->candidate[m];
       s_->candidate[m] = 0U;
-      ++work;
+      ++visits;
       while (bits != 0U) {
         const std::size_t i = m * 32U + lowest_bit(bits);
         bits &= bits - 1U;
         if (i >= Plane::kWordCount) break;
-        ++work;
+        ++visits;
         const int w = static_cast<int>(i % kWords);
         const int y = static_cast<int>((i / kWords) % static_cast<std::size_t>(Grid::kCapacityY));
         const int z = static_cast<int>(i / (static_cast<std::size_t>(kWords) * Grid::kCapacityY));
@@ -199,7 +199,7 @@ class GuideWave {
         grew = true;
       }
     }
-    work_ += work;
+    work_ += visits;
     ++layer_;
     reached_start_ = label(Plane::bit_index(start.x, start.y, start.z)) != 0;
     growing_ = !reached_start_ && grew;
@@ -383,7 +383,7 @@ class GuideWave {
   // also mark a word across a row's end: such a candidate computes nothing
   // new (it is computed from its true neighbours), so it costs only time.
   // Clears `active` and its list; returns the length of the candidate list.
-  std::size_t candidates_around_active(std::uint64_t& work) {
+  std::size_t candidates_around_active(std::uint64_t& visits) {
     constexpr std::size_t kRow = kWords;
     constexpr std::size_t kPlane = kRow * static_cast<std::size_t>(Grid::kCapacityY);
     Word* active = s_->active;
@@ -392,12 +392,12 @@ class GuideWave {
     MarkIndex* c_list = s_->candidate_list;
     const std::size_t n = active_count_;
     active_count_ = 0;
-    work += n;
+    visits += n;
     if (moves_ == GuideMoves::kFaces) return dilate(active, a_list, n, cand, c_list, kWords > 1 ? 1U : 0U, kRow, kPlane);
     const std::size_t nx = dilate(active, a_list, n, cand, c_list, kWords > 1 ? 1U : 0U, 0U, 0U);  // along x
-    work += nx;
+    visits += nx;
     const std::size_t ny = dilate(cand, c_list, nx, active, a_list, kRow, 0U, 0U);  // then y
-    work += ny;
+    visits += ny;
     return dilate(active, a_list, ny, cand, c_list, kPlane, 0U, 0U);  // then z
   }
 

@@ -49,7 +49,9 @@ class OccupancyGrid {
   // nothing) when an extent is below 1 or above the capacity.
   Status reset(int ex, int ey, int ez) {
     if (ex < 1 || ey < 1 || ez < 1 || ex > NX || ey > NY || ez > NZ) return Status::kInvalidExtent;
-    unused_ = Cell{NX - ex, NY - ey, NZ - ez};
+    unused_.x = NX - ex;
+    unused_.y = NY - ey;
+    unused_.z = NZ - ez;
     clear();
     return Status::kOk;
   }

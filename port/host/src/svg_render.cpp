@@ -455,17 +455,17 @@ void cull_hidden(std::vector<Face>& faces) {
       const int k1 = (k + 1) % 4;
       const double ex = static_cast<double>(f.x[k1] - f.x[k]), ey = static_cast<double>(f.y[k1] - f.y[k]);
       const int steps = std::max(2, static_cast<int>(std::hypot(ex, ey) / kSample) + 1);
-      bool visible = false;
-      for (int t = 0; t <= steps && !visible; ++t) {
+      bool edge_shown = false;
+      for (int t = 0; t <= steps && !edge_shown; ++t) {
         const double px = static_cast<double>(f.x[k]) + ex * t / steps;
         const double py = static_cast<double>(f.y[k]) + ey * t / steps;
         const double dx = cx - px, dy = cy - py, dl = std::hypot(dx, dy);
         if (dl < 1e-9) continue;
         const double in = std::min(0.45, 6.0 / dl);  // 0.6 px towards the face's centre
         const std::int32_t* o = cell(px + dx * in, py + dy * in);
-        visible = o != nullptr && *o == static_cast<std::int32_t>(fi);
+        edge_shown = o != nullptr && *o == static_cast<std::int32_t>(fi);
       }
-      if (!visible) f.outline &= ~(1U << k);
+      if (!edge_shown) f.outline &= ~(1U << k);
     }
     kept.push_back(f);
   }

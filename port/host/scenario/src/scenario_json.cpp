@@ -9,6 +9,7 @@
 // missing from the world. Values are summarised as they stream by (a
 // triple's first three elements, an object's known keys), which is all the
 // checks look at, so a hostile value costs no memory either.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <iterator>
@@ -172,11 +173,10 @@ std::string quoted(const std::string& key) { return json(key).dump(-1, ' ', fals
 std::string check_keys(const Keys& k, const std::string& path, const char* const* names,
                        const std::vector<int>& required_sorted) {
   if (k.unknown) return where(path) + ": unknown key " + quoted(k.first_unknown);
-  for (const int i : required_sorted) {
-    if ((k.present & (1U << static_cast<unsigned>(i))) == 0U) {
-      return where(path) + ": missing key \"" + names[i] + "\"";
-    }
-  }
+  const auto missing = std::find_if(required_sorted.begin(), required_sorted.end(), [&k](int i) {
+    return (k.present & (1U << static_cast<unsigned>(i))) == 0U;
+  });
+  if (missing != required_sorted.end()) return where(path) + ": missing key \"" + names[*missing] + "\"";
   return {};
 }
 
