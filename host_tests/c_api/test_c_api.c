@@ -208,7 +208,7 @@ static void test_grid_edit_mid_search(void) {
     const int n = mpso_best_point_count(p);
     int placed = 0;
     for (int i = 0; i + 1 < n && !placed; ++i) {
-      mpso_point a, b;
+      mpso_point a = {0.0F, 0.0F, 0.0F}, b = {0.0F, 0.0F, 0.0F};
       CHECK(mpso_best_point(p, i, &a) == MPSO_OK && mpso_best_point(p, i + 1, &b) == MPSO_OK);
       const mpso_cell c = {(int32_t)(0.5F * (a.x + b.x) + 0.5F), (int32_t)(0.5F * (a.y + b.y) + 0.5F),
                            (int32_t)(0.5F * (a.z + b.z) + 0.5F)};

@@ -393,11 +393,14 @@ class GuideWave {
     const std::size_t n = active_count_;
     active_count_ = 0;
     visits += n;
+    // NOLINTNEXTLINE(readability-suspicious-call-argument): the passes alternate source and destination by design
     if (moves_ == GuideMoves::kFaces) return dilate(active, a_list, n, cand, c_list, kWords > 1 ? 1U : 0U, kRow, kPlane);
+    // NOLINTNEXTLINE(readability-suspicious-call-argument): the passes alternate source and destination by design
     const std::size_t nx = dilate(active, a_list, n, cand, c_list, kWords > 1 ? 1U : 0U, 0U, 0U);  // along x
     visits += nx;
     const std::size_t ny = dilate(cand, c_list, nx, active, a_list, kRow, 0U, 0U);  // then y
     visits += ny;
+    // NOLINTNEXTLINE(readability-suspicious-call-argument): the passes alternate source and destination by design
     return dilate(active, a_list, ny, cand, c_list, kPlane, 0U, 0U);  // then z
   }
 

@@ -19,6 +19,7 @@
 namespace mpso {
 
 template <int NX, int NY, int NZ>
+// NOLINTNEXTLINE(cppcoreguidelines-special-member-functions): plain bits, trivially destructible; moves are copies, and copy assignment counts a change
 class OccupancyGrid {
   static_assert(NX > 0 && NY > 0 && NZ > 0, "grid capacity must be positive");
   // The segment walk works in 1/256 cell units in int32: 8192 cells * 256 =
@@ -39,8 +40,10 @@ class OccupancyGrid {
   // Assigning another grid's contents is a change of this grid: a planner
   // searching it must see a new count, whatever the other grid's count is.
   OccupancyGrid& operator=(const OccupancyGrid& other) {
-    unused_ = other.unused_;
-    bits_ = other.bits_;
+    if (this != &other) {
+      unused_ = other.unused_;
+      bits_ = other.bits_;
+    }
     ++changes_;
     return *this;
   }

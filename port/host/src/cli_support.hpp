@@ -393,6 +393,7 @@ inline Parsed parse(CLI::App& app, int argc, char** argv, const std::string& wha
 }
 
 namespace detail {
+// NOLINTNEXTLINE(cppcoreguidelines-avoid-non-const-global-variables): set once by guarded_main, read by print_error
 inline const char* g_tool = "mpso";
 
 // "TOOL: WHAT[: DETAIL]" with no allocation: it may be what failed. The
@@ -445,6 +446,7 @@ inline int finish_stdout(const char* tool, int code) {
   const bool flush_failed = std::fflush(stdout) != 0;
   const int err = flush_failed ? errno : 0;  // an earlier write's error is gone by now
   const bool failed = flush_failed || std::ferror(stdout) != 0;
+  // NOLINTNEXTLINE(cppcoreguidelines-owning-memory): stdout is not ours to own; closing it surfaces the last write error
   if (std::fclose(stdout) != 0 || failed) {
     const int e = failed ? err : errno;
     try {

@@ -475,6 +475,7 @@ class Reader {
                  Open& o) {
     int i = 0;
     for (const Role r : roles) {
+      // NOLINTNEXTLINE(clang-analyzer-core.CallAndMessage): names has an entry per role (every caller's lists match)
       if (k == names[i]) {
         keys.present |= 1U << static_cast<unsigned>(i);
         o.child = r;
@@ -528,7 +529,7 @@ class Reader {
       case Role::kFrame: frame_ = FrameValue{}; frame_.kind = v.kind; break;
       case Role::kCellSize: frame_.cell_size = v; break;
       case Role::kElement:
-        if (index < 3U) parent->e[index] = v;
+        if (index < 3U && parent != nullptr) parent->e[index] = v;
         break;
       default: break;
     }
@@ -683,7 +684,7 @@ std::string parse_scenario_json(const std::string& text, Scenario& out) {
 
 std::string load_scenario_json(const std::string& path, Scenario& out) {
   InputFile in;
-  const std::string e = in.open(path, InputKind::kScenarioJson);
+  std::string e = in.open(path, InputKind::kScenarioJson);
   if (!e.empty()) return e;
   std::string pe;
   try {
