@@ -16,19 +16,13 @@
 //   - after any final status other than MPSO_OK there are no points and
 //     mpso_best_point returns that status;
 //   - a grid edit that changed a cell of a running search ends it: the next
-//     step is neither MPSO_RUNNING nor MPSO_OK (MPSO_NOT_STARTED today,
-//     MPSO_GRID_CHANGED once the C API has it).
-//
-// The C API is changing (issue 12: status functions taking int, a grid-changed
-// status); every place that depends on a signature is in the "adapter" block
-// below, so that the target follows the header with one edit.
+//     step is neither MPSO_RUNNING nor MPSO_OK (it is MPSO_GRID_CHANGED).
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <type_traits>
 
 #include "fuzz_input.hpp"
 #include "mpso/mpso_c.h"
@@ -52,27 +46,14 @@ using mpso_fuzz::Input;
 
 using mpso_fuzz::require;
 
-// ---- adapter: the only code that knows the status functions' parameter type.
-// With `int` (issue 12) any int is passed; with the older `mpso_status` only
-// the enumerators are (a cast of another value to the enum is undefined in C++).
-template <class Arg>
-const char* call_status_text(const char* (*fn)(Arg), int v) {
-  if constexpr (std::is_same_v<Arg, int>) {
-    return fn(v);
-  } else {
-    const int in_range = v >= 0 && v < static_cast<int>(MPSO_STATUS_COUNT) ? v : 0;
-    return fn(static_cast<Arg>(in_range));
-  }
-}
 int status_int(mpso_status s) { return static_cast<int>(s); }
-// ---- end of adapter.
 
 bool valid(mpso_status s) { return status_int(s) >= 0 && status_int(s) < static_cast<int>(MPSO_STATUS_COUNT); }
 
 mpso_status check(mpso_status s) {
   require(valid(s), "a status outside mpso_status");
-  const char* m = call_status_text(mpso_status_message, status_int(s));
-  const char* n = call_status_text(mpso_status_name, status_int(s));
+  const char* m = mpso_status_message(status_int(s));
+  const char* n = mpso_status_name(status_int(s));
   require(m != nullptr && m[0] != '\0' && n != nullptr && n[0] != '\0', "a status without message or name");
   return s;
 }
@@ -216,7 +197,7 @@ void after_search(mpso_instance* inst, Model& m, mpso_status s) {
     mpso_progress pr{};
     (void)mpso_get_progress(inst, &pr);
     std::fprintf(stderr, "  search: %s after %u evaluations, %d points%s\n",
-                 call_status_text(mpso_status_name, status_int(s)), static_cast<unsigned>(pr.evaluations),
+                 mpso_status_name(status_int(s)), static_cast<unsigned>(pr.evaluations),
                  mpso_best_point_count(inst), m.changed ? " (grid changed)" : "");
   }
   if (m.changed) require(s != MPSO_OK && s != MPSO_RUNNING, "a search went on after its grid changed");
@@ -358,7 +339,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (inst == nullptr || null_params) require(s == MPSO_INVALID_PARAMETER, "NULL instance or params accepted");
         if (tracing()) {
           std::fprintf(stderr, "  start%s: %s\n", null_params ? " (NULL params)" : "",
-                       call_status_text(mpso_status_name, status_int(s)));
+                       mpso_status_name(status_int(s)));
         }
         if (s == MPSO_OK) {
           m.start = a;
@@ -442,8 +423,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
       default: {  // status texts for any int
         const int v = in.flag() ? in.i32() : in.range(-3, static_cast<int>(MPSO_STATUS_COUNT) + 3);
-        const char* msg = call_status_text(mpso_status_message, v);
-        const char* name = call_status_text(mpso_status_name, v);
+        const char* msg = mpso_status_message(v);
+        const char* name = mpso_status_name(v);
         require(msg != nullptr && name != nullptr && msg[0] != '\0' && name[0] != '\0', "a status text is empty");
         require(std::strchr(msg, '\n') == nullptr, "a status message is more than one line");
         break;
