@@ -84,6 +84,7 @@ add_test(NAME core_references_no_allocator
 #   bench        grid references and bench smoke runs (MPSO_BUILD_BENCH)
 #   frontend     the tools end to end (host, MPSO_BUILD_TOOLS)
 #   hardening    bounded work, stack bound (host)
+#   flyable      the flight-limit lattice against an exhaustive reference (host)
 #   static_init  the README's API example without static constructors (host, clang)
 #   fuzz         fuzz targets and corpus replays (host)
 #   package      install, find_package, add_subdirectory consumers (host, MPSO_INSTALL;
@@ -95,7 +96,7 @@ else()
   if(MPSO_BUILD_TOOLS)
     list(APPEND MPSO_TEST_PARTS frontend)
   endif()
-  list(APPEND MPSO_TEST_PARTS hardening fuzz static_init)
+  list(APPEND MPSO_TEST_PARTS hardening flyable fuzz static_init)
   if(MPSO_INSTALL AND NOT MPSO_SANITIZED)
     list(APPEND MPSO_TEST_PARTS package)
   endif()
@@ -111,7 +112,7 @@ endforeach()
 # only (.bss), never flash for a .data image.
 add_test(NAME core_static_grids_in_bss
   COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJECT=$<TARGET_OBJECTS:mpso_core_freestanding_check>
-          -DSYMBOLS=g_grid,g_scratch -P ${CMAKE_CURRENT_SOURCE_DIR}/check_in_bss.cmake)
+          -DSYMBOLS=g_grid,g_scratch,g_fly -P ${CMAKE_CURRENT_SOURCE_DIR}/check_in_bss.cmake)
 set_tests_properties(core_references_no_allocator core_static_grids_in_bss PROPERTIES LABELS unit)
 
 # The check itself must be able to fail: it rejects an object that allocates.

@@ -188,7 +188,7 @@ TEST_CASE("planner with flight limits: the path over a wall stays within them, w
   for (std::uint32_t seed = 1; seed <= 5; ++seed) {
     CAPTURE(seed);
     const mpso::Status st = g_planner.plan(g_grid, s, d, limited(40.0F, 30.0F, 75.0F), seed, &g_scratch);
-    REQUIRE((st == mpso::Status::kOk || st == mpso::Status::kNotFlyable));
+    REQUIRE((st == mpso::Status::kOk || st == mpso::Status::kFlyableUndecided));
     if (st != mpso::Status::kOk) continue;
     ++solved;
     CHECK(g_planner.best_cost().feasible());
@@ -200,7 +200,7 @@ TEST_CASE("planner with flight limits: the path over a wall stays within them, w
   CHECK(solved >= 4);
 }
 
-TEST_CASE("planner with flight limits: a vertical shaft ends in kNotFlyable, not a path") {
+TEST_CASE("planner with flight limits: a vertical shaft ends with no path; without the lattice store, undecided") {
   // The goal is at the top of a one-cell shaft: every free path ends vertically.
   REQUIRE(g_grid.reset(25, 25, 25) == mpso::Status::kOk);
   g_grid.fill_box(mpso::CellBox{{0, 0, 10}, {24, 24, 20}});
@@ -209,10 +209,11 @@ TEST_CASE("planner with flight limits: a vertical shaft ends in kNotFlyable, not
   const mpso::Cell s{12, 12, 2}, d{12, 12, 22};
   REQUIRE(g_planner.plan(g_grid, s, d, mpso::tuned_preset(), 1U, &g_scratch) == mpso::Status::kOk);
   const mpso::Status st = g_planner.plan(g_grid, s, d, limited(40.0F, 0.0F, 0.0F), 1U, &g_scratch);
-  CHECK(st == mpso::Status::kNotFlyable);
-  CHECK(g_planner.best_cost().collision_free());
+  // Only the lattice search (host_tests/flyable) can prove kNotFlyable; none was lent.
+  CHECK(st == mpso::Status::kFlyableUndecided);
+  CHECK(g_planner.best_cost().collision_free());  // the swarm's path through the shaft, shown, not flyable
   CHECK_FALSE(g_planner.best_cost().feasible());
-  CHECK(std::string(mpso::status_name(st)) == "not_flyable");
+  CHECK(std::string(mpso::status_name(st)) == "flyable_undecided");
 }
 
 TEST_CASE("planner with flight limits: limits off gives the same bits as before limits existed") {

@@ -24,7 +24,9 @@ TEST_CASE("every status has its own message and name") {
   // One past the last enumerator is not a status: the count is exact.
   CHECK(std::strcmp(mpso::status_name(static_cast<mpso::Status>(mpso::kStatusCount)), "unknown") == 0);
   // The last one added keeps the numbers of the others (the C API's enum mirrors them).
-  CHECK(static_cast<int>(mpso::Status::kGridChanged) == mpso::kStatusCount - 1);
+  CHECK(static_cast<int>(mpso::Status::kGridChanged) == 14);
+  CHECK(static_cast<int>(mpso::Status::kFlyableUndecided) == mpso::kStatusCount - 1);
+  CHECK(std::strcmp(mpso::status_name(mpso::Status::kFlyableUndecided), "flyable_undecided") == 0);
   CHECK(static_cast<int>(mpso::Status::kNotFlyable) == 13);
   CHECK(std::strcmp(mpso::status_name(mpso::Status::kGridChanged), "grid_changed") == 0);
 }

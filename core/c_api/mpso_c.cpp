@@ -19,7 +19,11 @@ static_assert(static_cast<int>(MPSO_ROUTE_OVER_CAPACITY) == static_cast<int>(mps
               "status values");
 static_assert(static_cast<int>(MPSO_NOT_FLYABLE) == static_cast<int>(mpso::Status::kNotFlyable), "status values");
 static_assert(static_cast<int>(MPSO_GRID_CHANGED) == static_cast<int>(mpso::Status::kGridChanged), "status values");
+static_assert(static_cast<int>(MPSO_FLYABLE_UNDECIDED) == static_cast<int>(mpso::Status::kFlyableUndecided),
+              "status values");
 static_assert(static_cast<int>(MPSO_NOT_STARTED) == static_cast<int>(mpso::Status::kNotStarted), "status values");
+static_assert(static_cast<int>(MPSO_STOP_PROVEN_NOT_FLYABLE) == static_cast<int>(mpso::StopReason::kProvenNotFlyable),
+              "stop reason values");
 static_assert(static_cast<int>(MPSO_STOP_PROVEN_UNREACHABLE) == static_cast<int>(mpso::StopReason::kProvenUnreachable),
               "stop reason values");
 
@@ -29,6 +33,13 @@ struct mpso_instance {
   Grid grid;
   mpso::ReachScratch<Grid> scratch;  // reachability proof
   Planner::Scratch guide;       // guide routes, lent to every search
+#if MPSO_C_FLYABLE_NODES > 0
+  // The flight-limit lattice, lent to every search (3 bytes a cell, 32 a state).
+  mpso::FlyableScratch<MPSO_C_FLYABLE_NODES, MPSO_C_GRID_X * MPSO_C_GRID_Y * MPSO_C_GRID_Z> fly;
+  mpso::FlyableStore* fly_store() { return fly.get(); }
+#else
+  mpso::FlyableStore* fly_store() { return nullptr; }
+#endif
   Planner planner;  // notices a grid written after its start (the grid's change count)
 };
 
@@ -185,7 +196,8 @@ mpso_status mpso_start(mpso_instance* inst, mpso_cell start, mpso_cell goal, con
     (void)inst->planner.start(inst->grid, to_core(start), to_core(goal), mpso::Params{}, seed, &inst->guide);
     return MPSO_INVALID_PARAMETER;
   }
-  return to_c(inst->planner.start(inst->grid, to_core(start), to_core(goal), to_core(*params), seed, &inst->guide));
+  return to_c(inst->planner.start(inst->grid, to_core(start), to_core(goal), to_core(*params), seed, &inst->guide,
+                                           inst->fly_store()));
 }
 
 mpso_status mpso_step(mpso_instance* inst, uint32_t budget, mpso_progress* progress) {

@@ -38,7 +38,8 @@ static void test_instances_and_messages(void) {
   }
   CHECK(strcmp(mpso_status_name(MPSO_OK), "ok") == 0);
   CHECK(strcmp(mpso_status_name(MPSO_GRID_CHANGED), "grid_changed") == 0);
-  CHECK(MPSO_GRID_CHANGED == 14 && MPSO_STATUS_COUNT == 15); /* appended: every other value kept */
+  CHECK(MPSO_GRID_CHANGED == 14 && MPSO_FLYABLE_UNDECIDED == 15 && MPSO_STATUS_COUNT == 16); /* appended: every other value kept */
+  CHECK(strcmp(mpso_status_name(MPSO_FLYABLE_UNDECIDED), "flyable_undecided") == 0);
   /* Any int: no cast to mpso_status (undefined for C++ callers out of range). */
   const int not_status[] = {-1, -256, INT_MIN, MPSO_STATUS_COUNT, 255, 256, 256 + MPSO_GRID_CHANGED, INT_MAX};
   for (unsigned i = 0; i < sizeof not_status / sizeof not_status[0]; ++i) {

@@ -8,7 +8,8 @@
 // links with the firmware's no-allocator platform on bare metal.
 // Presets: paper, tuned (the swarm alone), tuned-scratch (tuned with the
 // guide scratch lent: the default configuration, guide waves and all) and
-// tuned-limits (tuned-scratch with climb, descent and turn limits).
+// tuned-limits (tuned-scratch with climb, descent and turn limits and the
+// flight-limit lattice's store lent: its turn-free pass, A* and route).
 #include <cstddef>
 #include <cstdint>
 
@@ -25,6 +26,9 @@ Grid g_grid;
 mpso::ReachScratch<Grid> g_reached;
 Planner g_planner;
 Planner::Scratch g_scratch;  // lent to the "tuned-scratch" cases; static, never on the stack
+// Lent to "tuned-limits": 1536 states (48 KB) and the grid's cells (46 KB),
+// what the 128 KB of the STM32F405 leave for it.
+mpso::FlyableScratch<1536, 25 * 25 * 25> g_fly;
 
 struct Fnv {
   std::uint64_t h = 14695981039346656037ULL;
@@ -108,6 +112,17 @@ void build_thick_walls(Grid& g) {
   g.fill_box(mpso::CellBox{{14, 0, 0}, {20, 24, 12}});
 }
 
+// Two walls whose windows are 16 cells apart in height and far apart
+// sideways: within 40/30/75 the path climbs in turns between the walls, a
+// route only the flight-limit lattice proposes.
+void build_climbing_walls(Grid& g) {
+  g.reset(25, 25, 25);
+  g.fill_box(mpso::CellBox{{8, 0, 0}, {9, 24, 24}});
+  g.fill_box(mpso::CellBox{{8, 2, 2}, {9, 4, 4}}, false);
+  g.fill_box(mpso::CellBox{{16, 0, 0}, {17, 24, 24}});
+  g.fill_box(mpso::CellBox{{16, 20, 18}, {17, 22, 20}}, false);
+}
+
 constexpr World kWorlds[] = {
     {"paper-env1", {25, 25, 25}, {2, 2, 2}, {23, 23, 23}, build_paper1},
     {"paper-env2", {25, 25, 25}, {2, 2, 2}, {23, 23, 23}, build_paper2},
@@ -117,12 +132,14 @@ constexpr World kWorlds[] = {
     {"wall-window", {24, 16, 12}, {2, 8, 5}, {21, 3, 6}, build_wall},
     {"sealed-goal", {25, 25, 25}, {2, 2, 2}, {21, 21, 21}, build_sealed},
     {"thick-walls", {25, 25, 25}, {1, 12, 4}, {23, 12, 4}, build_thick_walls},
+    {"climbing-walls", {25, 25, 25}, {2, 12, 2}, {22, 12, 22}, build_climbing_walls},
 };
 
 struct Preset {
   const char* name;
   mpso::Params params;
   bool scratch;  // lend g_scratch (guide routes, unreachability proof)
+  bool fly;      // lend g_fly (the flight-limit lattice)
 };
 // Tuned with flight limits: the excess sums and angle tests are float too.
 constexpr mpso::Params limited_preset() {
@@ -133,10 +150,10 @@ constexpr mpso::Params limited_preset() {
   return p;
 }
 constexpr Preset kPresets[] = {
-    {"paper", mpso::paper_preset(), false},
-    {"tuned", mpso::tuned_preset(), false},
-    {"tuned-scratch", mpso::tuned_preset(), true},
-    {"tuned-limits", limited_preset(), true},
+    {"paper", mpso::paper_preset(), false, false},
+    {"tuned", mpso::tuned_preset(), false, false},
+    {"tuned-scratch", mpso::tuned_preset(), true, false},
+    {"tuned-limits", limited_preset(), true, true},
 };
 constexpr std::uint32_t kSeeds[] = {1U, 7U, 0xC0FFEEU};
 
@@ -148,7 +165,8 @@ std::uint64_t run_case(const World& w, const Preset& p, std::uint32_t seed, std:
   // still running after that many calls prints status=running and fails the
   // comparison instead of hanging the probe.
   constexpr std::uint32_t kMaxStepCalls = 100000U;
-  mpso::Status s = g_planner.start(g_grid, w.start, w.goal, p.params, seed, p.scratch ? &g_scratch : nullptr);
+  mpso::Status s = g_planner.start(g_grid, w.start, w.goal, p.params, seed, p.scratch ? &g_scratch : nullptr,
+                                   p.fly ? g_fly.get() : nullptr);
   if (s == mpso::Status::kOk) {
     s = mpso::Status::kRunning;
     for (std::uint32_t calls = 0; s == mpso::Status::kRunning && calls < kMaxStepCalls; ++calls) {

@@ -296,6 +296,27 @@ foreach(kind urban slabs)
   add_test(NAME frontend_flight_limits_bar_${kind}_64
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/flight_limits_bar.sh ${GEN} ${PLAN} ${CHECK} ${kind} 64 8 ${WORK})
 endforeach()
+# The flyable bar (issue 17): mpso-plan against the exhaustive lattice
+# search of check_flyable (support/flyable_reference.hpp, no core code) on
+# the walls regression world, the dense city and generated worlds of three
+# families at 25^3 (a 64^3 walls world takes the reference about 3 s).
+add_executable(check_flyable check_flyable.cpp)
+target_include_directories(check_flyable PRIVATE ${PROJECT_SOURCE_DIR}/host_tests)
+target_link_libraries(check_flyable PRIVATE nlohmann_json::nlohmann_json)
+set(FLYABLE_WORLDS ${DATA}/regressions/walls-flyable-64.json ${DATA}/regressions/dense-city-64.json)
+foreach(kind walls urban slabs)
+  foreach(seed 31 32 33 34 35)
+    set(world ${WORK}/flyable-${kind}-25-${seed}.json)
+    add_custom_command(OUTPUT ${world} COMMAND mpso-worldgen ${kind} 25 ${seed} ${world} DEPENDS mpso-worldgen VERBATIM)
+    list(APPEND FLYABLE_WORLDS ${world})
+  endforeach()
+endforeach()
+add_custom_target(flyable_worlds ALL DEPENDS ${FLYABLE_WORLDS})
+foreach(seed 1 2)
+  add_test(NAME frontend_flyable_bar_seed${seed}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/flyable_bar.sh ${PLAN} ${CHECK} $<TARGET_FILE:check_flyable> 40,30,75
+            ${seed} ${FLYABLE_WORLDS})
+endforeach()
 # A goal at the top of a one-cell shaft: only a vertical climb reaches it.
 cli_test(not_flyable_shaft --expect 3 --status not_flyable -- ${PLAN} ${DATA}/shaft.json --json --max-climb 40)
 cli_test(path_shaft_without_limits --expect 0 --validate ${CHECK} ${DATA}/shaft.json 1 -- ${PLAN} ${DATA}/shaft.json --json)

@@ -373,9 +373,9 @@ void run_planner(Input& in, const Grid& g, Planner& pl) {
     const mpso::Progress after = pl.progress();
     require_valid_status(r);
     require(r == Status::kRunning || r == Status::kOk || r == Status::kNoPathFound || r == Status::kUnreachable ||
-                r == Status::kRouteOverCapacity || r == Status::kNotFlyable,
-            "step() after a good start returns kRunning, kOk, kNoPathFound, kUnreachable, kRouteOverCapacity or "
-            "kNotFlyable");
+                r == Status::kRouteOverCapacity || r == Status::kNotFlyable || r == Status::kFlyableUndecided,
+            "step() after a good start returns kRunning, kOk, kNoPathFound, kUnreachable, kRouteOverCapacity, "
+            "kNotFlyable or kFlyableUndecided");
     if (r == Status::kNotFlyable) {
       require(pl.best_cost().collision_free() && !pl.best_cost().feasible(),
               "kNotFlyable without a collision-free path that breaks a limit");
@@ -409,7 +409,7 @@ void run_planner(Input& in, const Grid& g, Planner& pl) {
     require(fin.stop_reason != mpso::StopReason::kNone, "finished without a stop reason");
   }
   if (r == Status::kNoPathFound || r == Status::kUnreachable || r == Status::kRouteOverCapacity ||
-      r == Status::kNotFlyable) {
+      r == Status::kNotFlyable || r == Status::kFlyableUndecided) {
     require(!pl.best_cost().feasible(), "a failed search reports a feasible path");
   }
   if (r == Status::kRunning) require(fin.stop_reason == mpso::StopReason::kNone, "running with a stop reason");

@@ -350,6 +350,15 @@ TEST_CASE("every status value has a message, a name, and a call that produces it
   steep.max_climb_deg = 1.0F;
   s = pl.plan(g_odd, {0, 0, 0}, {0, 0, 2}, steep, 1U, &guide);
   saw(s);
+  CHECK(s == Status::kFlyableUndecided);  // no lattice store lent: no proof either way
+  // A floor with a one-cell hole between start and goal: no climb within 40
+  // degrees fits through, and the lattice's turn-free pass proves it.
+  g_odd.fill_box(mpso::CellBox{{0, 0, 1}, {6, 4, 1}});
+  g_odd.set(3, 2, 1, false);
+  steep.max_climb_deg = 40.0F;
+  static mpso::FlyableScratch<64, 7 * 5 * 3> fly;
+  s = pl.plan(g_odd, {0, 0, 0}, {0, 0, 2}, steep, 1U, &guide, fly.get());
+  saw(s);
   CHECK(s == Status::kNotFlyable);
   // The grid written under a running search.
   REQUIRE(pl.start(g_odd, {0, 0, 0}, {6, 4, 2}, small, 1U) == Status::kOk);

@@ -30,6 +30,7 @@
 #include <cstdint>
 
 #include "mpso/cell.hpp"
+#include "mpso/flyable_search.hpp"
 #include "mpso/gbest_refiner.hpp"
 #include "mpso/guide_seeder.hpp"
 #include "mpso/lattice.hpp"
@@ -73,9 +74,16 @@ class Planner {
   // free path); it must stay valid until the search ends. With a guide route
   // that fits MaxWaypoints the search ends kOk (unless max_evaluations cut it
   // short, or flight limits are set: the route itself is a collision-free
-  // path, but its corners may break them).
+  // path, but its corners may break them). `fly` (optional) lets a search
+  // with flight limits run the limit-aware lattice search
+  // (flyable_search.hpp) before the swarm, after the guide waves. Its route
+  // (feasible by construction) waits while the swarm runs as it would
+  // without it; then the refinement shortens the route too, and the shorter
+  // of the two is the answer, so the lattice never makes a path worse. Only
+  // that search can prove kNotFlyable, and then the swarm does not run. It
+  // must stay valid until the search ends.
   Status start(const Grid& grid, const Cell& start_cell, const Cell& goal_cell, const Params& params,
-               std::uint32_t seed, Scratch* scratch = nullptr) {
+               std::uint32_t seed, Scratch* scratch = nullptr, FlyableStore* fly = nullptr) {
     phase_ = Phase::kIdle;
     // A refused start leaves no path behind, and no progress of the last search.
     have_gbest_ = false;
@@ -83,6 +91,8 @@ class Planner {
     evaluations_ = 0;
     stop_reason_ = StopReason::kNone;
     guide_.reset(nullptr);
+    fly_store_ = nullptr;
+    fly_outcome_ = FlyOutcome::kNotRun;
     eval_.set_waypoints(0);
     const Status s = validate(grid, start_cell, goal_cell, params);
     if (s != Status::kOk) return s;
@@ -90,6 +100,10 @@ class Planner {
     params_ = params;
     rng_ = Xorshift32(seed);
     guide_.reset(scratch);
+    fly_store_ = eval_limits_any(params) ? fly : nullptr;
+    fly_turns_ = 0;
+    polishing_ = false;
+    iteration_limit_ = params.max_iterations;
     start_cell_ = start_cell;
     goal_cell_ = goal_cell;
     eval_.reset(grid, cell_centre(start_cell), cell_centre(goal_cell), params.waypoints);
@@ -119,6 +133,8 @@ class Planner {
     if (guide_.available() && params_.guide_first) {
       guide_.begin(eval_.grid(), goal_cell_, 0);
       phase_ = Phase::kGuide;
+    } else {
+      begin_flyable();
     }
     return Status::kOk;
   }
@@ -159,6 +175,9 @@ class Planner {
         case Phase::kGuide:
           if (!guide_.grow(start_cell_)) finish_guide();
           break;
+        case Phase::kFlyable:
+          if (!fly_.step()) finish_flyable();
+          break;
         case Phase::kIdle:
         case Phase::kDone:
           break;
@@ -172,8 +191,8 @@ class Planner {
 
   // start() and step() to the end in one call.
   Status plan(const Grid& grid, const Cell& start_cell, const Cell& goal_cell, const Params& params,
-              std::uint32_t seed, Scratch* scratch = nullptr) {
-    const Status s = start(grid, start_cell, goal_cell, params, seed, scratch);
+              std::uint32_t seed, Scratch* scratch = nullptr, FlyableStore* fly = nullptr) {
+    const Status s = start(grid, start_cell, goal_cell, params, seed, scratch, fly);
     if (s != Status::kOk) return s;
     // Each step call is bounded; the search itself ends by its iteration cap.
     Status r = Status::kRunning;
@@ -187,8 +206,15 @@ class Planner {
     if (phase_ != Phase::kDone) return Status::kRunning;
     const PathCost best = best_cost();
     if (best.feasible()) return Status::kOk;
-    if (best.collision_free()) return Status::kNotFlyable;
     if (guide_.proven_unreachable()) return Status::kUnreachable;
+    switch (fly_outcome_) {
+      case FlyOutcome::kProvenNone: return Status::kNotFlyable;
+      case FlyOutcome::kOverWaypoints: return Status::kRouteOverCapacity;
+      case FlyOutcome::kUndecided: return Status::kFlyableUndecided;
+      case FlyOutcome::kNotRun:
+      case FlyOutcome::kAdopted: break;
+    }
+    if (eval_.limits().any() && best.collision_free()) return Status::kFlyableUndecided;
     return guide_.over_capacity() ? Status::kRouteOverCapacity : Status::kNoPathFound;
   }
 
@@ -212,9 +238,19 @@ class Planner {
   // Most turning points of a guide route traced so far (0 before any): more
   // than kMaxWaypoints means the route did not fit (kRouteOverCapacity).
   int guide_turns() const { return guide_.needed_waypoints(); }
+  // The limit-aware lattice search of this search (flyable_search.hpp):
+  // whether it ran, its expansions and the waypoints its route needed.
+  bool flyable_search_ran() const { return fly_outcome_ != FlyOutcome::kNotRun; }
+  const FlyableSearch<Grid>& flyable_search() const { return fly_; }
+  int flyable_turns() const { return fly_turns_; }
 
  private:
-  enum class Phase : std::uint8_t { kIdle, kInit, kSwarm, kRefine, kGuide, kDone };
+  enum class Phase : std::uint8_t { kIdle, kInit, kSwarm, kRefine, kGuide, kFlyable, kDone };
+  // What the limit-aware search gave: not run, a route now in gbest, a proof
+  // that the lattice holds no flyable path, a route over MaxWaypoints, or no
+  // answer (its store ran out, or the lattice cannot join the start's and
+  // the goal's heights: flyable_search.hpp).
+  enum class FlyOutcome : std::uint8_t { kNotRun, kAdopted, kProvenNone, kOverWaypoints, kUndecided };
 
   bool has_gbest() const { return have_gbest_; }
 
@@ -351,7 +387,10 @@ class Planner {
       phase_ = Phase::kGuide;
       return;
     }
-    if (before_swarm) return;
+    if (before_swarm) {
+      begin_flyable();
+      return;
+    }
     // Restart the swarm around the best route.
     for (int k = 0; k < params_.particles; ++k) {
       for (int i = 0; i < waypoints(); ++i)
@@ -442,7 +481,7 @@ class Planner {
       finish(StopReason::kConverged);
       return;
     }
-    if (iteration_ >= params_.max_iterations) {
+    if (iteration_ >= iteration_limit_) {
       finish(StopReason::kIterationLimit);
     } else if (refine_only()) {
       phase_ = Phase::kRefine;  // no particle moves this iteration
@@ -452,13 +491,86 @@ class Planner {
   // A guide route seeded the swarm and gbest is feasible (collision-free and
   // within the flight limits): with Params::swarm_when_guided off, an
   // iteration is the gbest refinement alone.
+  // A guide route seeded the swarm and gbest is feasible (collision-free and
+  // within the flight limits): with Params::swarm_when_guided off, an
+  // iteration is the gbest refinement alone.
   bool refine_only() const {
+    if (polishing_) return true;
     return !params_.swarm_when_guided && params_.refine_gbest && guide_seeded_ > 0 && best_cost().feasible();
   }
 
+  // The swarm's search ends. With a lattice route waiting, its best path is
+  // put aside and the route is refined from the next iteration on, for up
+  // to max_iterations more (ending by the error factor as usual); then the
+  // shorter of the two is gbest. (Not after an evaluation limit: the caller
+  // asked for no more work.)
   void finish(StopReason why) {
-    phase_ = Phase::kDone;
     stop_reason_ = why;
+    if (fly_outcome_ == FlyOutcome::kAdopted && !polishing_ && why != StopReason::kEvaluationLimit &&
+        why != StopReason::kProvenNotFlyable) {
+      polishing_ = true;
+      swarm_best_ = gbest_;
+      swarm_best_cost_ = gbest_cost_;
+      Vec3 turns[static_cast<std::size_t>(MaxWaypoints)];
+      for (int i = 0; i < fly_turns_; ++i) turns[i] = fly_route_.col(i);
+      spread_along(turns, fly_turns_, gbest_);
+      ++evaluations_;
+      gbest_cost_ = eval_.evaluate(gbest_);
+      refiner_.reset();
+      const std::uint32_t limit = static_cast<std::uint32_t>(iteration_) + params_.max_iterations;
+      iteration_limit_ = static_cast<std::uint16_t>(limit > 65535U ? 65535U : limit);
+      stall_reference_ = -1.0F;
+      stall_since_ = iteration_;
+      stall_on_length_ = true;
+      stop_reason_ = StopReason::kNone;
+      cursor_ = 0;
+      phase_ = Phase::kRefine;
+      return;
+    }
+    if (polishing_ && swarm_best_cost_ < gbest_cost_) {
+      gbest_ = swarm_best_;
+      gbest_cost_ = swarm_best_cost_;
+    }
+    phase_ = Phase::kDone;
+  }
+
+  static bool eval_limits_any(const Params& p) {
+    return FlightLimits(p.max_climb_deg, p.max_descent_deg, p.max_turn_deg).any();
+  }
+
+  // Before the swarm, with flight limits and a store: the lattice search.
+  void begin_flyable() {
+    if (fly_store_ == nullptr || fly_outcome_ != FlyOutcome::kNotRun) return;
+    fly_.begin(eval_.grid(), start_cell_, goal_cell_, eval_.limits(), *fly_store_);
+    fly_outcome_ = FlyOutcome::kUndecided;
+    phase_ = Phase::kFlyable;
+  }
+
+  // The lattice search ended. Proven: the search ends kNotFlyable. A route
+  // that fits MaxWaypoints waits for the end of the swarm (finish()); every
+  // particle gets the room it needs. Otherwise the swarm runs as it would
+  // without the lattice (kFlyableUndecided or kRouteOverCapacity if it finds
+  // no flyable path).
+  void finish_flyable() {
+    phase_ = Phase::kInit;
+    cursor_ = 0;
+    if (fly_.exhausted()) {
+      if (fly_.decides()) {
+        fly_outcome_ = FlyOutcome::kProvenNone;
+        finish(StopReason::kProvenNotFlyable);
+      }
+      return;
+    }
+    if (!fly_.found()) return;  // over its store's capacity: undecided
+    Vec3 turns[static_cast<std::size_t>(MaxWaypoints)];
+    fly_turns_ = fly_.route(MaxWaypoints, [&turns](int k, const Vec3& p) { turns[k] = p; });
+    if (fly_turns_ > MaxWaypoints) {
+      fly_outcome_ = FlyOutcome::kOverWaypoints;
+      return;
+    }
+    fly_outcome_ = FlyOutcome::kAdopted;
+    for (int i = 0; i < fly_turns_; ++i) fly_route_.col(i) = turns[i];
+    if (fly_turns_ > waypoints()) eval_.set_waypoints(fly_turns_);
   }
 
   // --- helpers ------------------------------------------------------------
@@ -543,6 +655,15 @@ class Planner {
   }
 
   GuideSeeder<Grid, MaxWaypoints> guide_{};
+  FlyableSearch<Grid> fly_{};
+  FlyableStore* fly_store_ = nullptr;
+  FlyOutcome fly_outcome_ = FlyOutcome::kNotRun;
+  int fly_turns_ = 0;
+  PointStore<MaxWaypoints> fly_route_{};  // the lattice route's turning points, fly_turns_ of them
+  bool polishing_ = false;                // the swarm ended; the refinement works on the lattice route
+  std::uint16_t iteration_limit_ = 0;     // max_iterations, then raised for the polishing
+  Waypoints swarm_best_{};                // the swarm's gbest while the route is polished
+  PathCost swarm_best_cost_{0U, 0.0F, 0.0F};
   Cell start_cell_{0, 0, 0};
   Cell goal_cell_{0, 0, 0};
   int guide_seeded_ = 0;     // guide passes whose route seeds a particle

@@ -22,11 +22,12 @@ enum class Status : std::uint8_t {
   kRouteOverCapacity, // no collision-free path, and the guide route has more turns than MaxWaypoints
   kNotFlyable,        // collision-free paths found, none within the climb, descent and turn limits
   kGridChanged,       // the grid was written after start(): the search ended, its path is void
+  kFlyableUndecided,  // no path within the flight limits found, and none proven not to exist
 };
 
 // Number of enumerators; keep in step with the enum (a test walks them all).
 // New values go at the end, so that a status keeps its number (the C API's too).
-constexpr std::uint8_t kStatusCount = 15;
+constexpr std::uint8_t kStatusCount = 16;
 
 constexpr const char* status_message(Status s) {
   switch (s) {
@@ -46,9 +47,13 @@ constexpr const char* status_message(Status s) {
       return "no collision-free path within the waypoint capacity: the guide route has more turning points than "
              "the planner's compiled MaxWaypoints";
     case Status::kNotFlyable:
-      return "no flyable path found: the collision-free paths found break the climb, descent or turn limit";
+      return "not flyable: proven, no path along the flight-limit lattice joins start and goal within the climb, "
+             "descent and turn limits";
     case Status::kGridChanged:
       return "grid changed during the search: the search ended and its path is void; start again";
+    case Status::kFlyableUndecided:
+      return "no path within the flight limits found, none proven impossible (no or too small lattice scratch, "
+             "or limits gentler than the lattice's gentlest climb)";
   }
   return "unknown status";
 }
@@ -71,6 +76,7 @@ constexpr const char* status_name(Status s) {
     case Status::kRouteOverCapacity: return "route_over_capacity";
     case Status::kNotFlyable: return "not_flyable";
     case Status::kGridChanged: return "grid_changed";
+    case Status::kFlyableUndecided: return "flyable_undecided";
   }
   return "unknown";
 }

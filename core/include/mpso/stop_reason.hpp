@@ -6,9 +6,16 @@
 
 namespace mpso {
 
-enum class StopReason : std::uint8_t { kNone, kConverged, kIterationLimit, kEvaluationLimit, kProvenUnreachable };
+enum class StopReason : std::uint8_t {
+  kNone,
+  kConverged,
+  kIterationLimit,
+  kEvaluationLimit,
+  kProvenUnreachable,
+  kProvenNotFlyable,
+};
 
-constexpr std::uint8_t kStopReasonCount = 5;
+constexpr std::uint8_t kStopReasonCount = 6;
 
 constexpr const char* stop_reason_name(StopReason r) {
   switch (r) {
@@ -17,6 +24,7 @@ constexpr const char* stop_reason_name(StopReason r) {
     case StopReason::kIterationLimit: return "iteration_limit";
     case StopReason::kEvaluationLimit: return "evaluation_limit";
     case StopReason::kProvenUnreachable: return "proven_unreachable";
+    case StopReason::kProvenNotFlyable: return "proven_not_flyable";
   }
   return "unknown";
 }
@@ -28,6 +36,7 @@ constexpr const char* stop_reason_message(StopReason r) {
     case StopReason::kIterationLimit: return "iteration limit";
     case StopReason::kEvaluationLimit: return "evaluation limit";
     case StopReason::kProvenUnreachable: return "proven unreachable";
+    case StopReason::kProvenNotFlyable: return "proven not flyable on the flight-limit lattice";
   }
   return "unknown stop reason";
 }

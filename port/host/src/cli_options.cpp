@@ -105,7 +105,7 @@ const char* const kPlanFooter =
     "A value that begins with '-' is taken only where it is a number (\"--svg --json\" is an error).\n"
     "Exit status: 0 path found, 1 an output could not be written (a file: none of them is; or standard\n"
     "output), 2 bad input or not enough memory for it (nothing written), 3 no path (no_path, unreachable,\n"
-    "route_over_capacity or not_flyable).\n";
+    "route_over_capacity, not_flyable or flyable_undecided).\n";
 
 const char* const kConvertFooter =
     "INPUT is anything mpso-plan reads, with the same options ('-': a JSON scenario on standard input).\n"

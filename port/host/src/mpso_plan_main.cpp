@@ -200,7 +200,7 @@ int run(int argc, char** argv) {
   result.reach_ms = outcome.reach_ms;
   const bool searched = st == mpso::Status::kOk || st == mpso::Status::kNoPathFound ||
                         st == mpso::Status::kUnreachable || st == mpso::Status::kRouteOverCapacity ||
-                        st == mpso::Status::kNotFlyable;
+                        st == mpso::Status::kNotFlyable || st == mpso::Status::kFlyableUndecided;
   if (st == mpso::Status::kRouteOverCapacity) {
     warn(std::string(mpso::status_message(st)) + ": the guide route has " + std::to_string(outcome.guide_turns) +
          " turning points, this build holds " + std::to_string(mpso_host::kMaxWaypoints) + " waypoints");
@@ -223,7 +223,7 @@ int run(int argc, char** argv) {
   const std::string frame_error = mpso_host::apply_frame(scenario.frame, outcome.result);
   if (!frame_error.empty()) return bad_input(input + ": " + frame_error);
 
-  if (st == mpso::Status::kNotFlyable) {
+  if (st == mpso::Status::kNotFlyable || st == mpso::Status::kFlyableUndecided) {
     warn(std::string(mpso::status_message(st)) + " (limits: climb " + mpso_host::cli::number_text(opt.max_climb) +
          ", descent " + mpso_host::cli::number_text(opt.max_descent) + ", turn " +
          mpso_host::cli::number_text(opt.max_turn) + " degrees; 0 = none)");

@@ -9,6 +9,8 @@
 
 #include <chrono>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "mpso/mpso.hpp"
@@ -82,6 +84,42 @@ struct Workspace {
   Planner planner;
 };
 
+// The flight-limit lattice's store (flyable_search.hpp), one for every
+// capacity: kFlyableNodes states (32 bytes each) and kFlyableCells cells (3
+// bytes each), from calloc on the first plan with limits, so the pages a
+// search does not touch cost nothing and a plan without limits never asks
+// for them. Null when the memory is refused.
+constexpr std::uint32_t kFlyableNodes = 1U << 22;
+constexpr std::uint32_t kFlyableCells = 1U << 24;  // 256^3: larger grids get no lattice search
+inline mpso::FlyableStore* flyable_store() {
+  static mpso::FlyableStore store{};
+  if (store.nodes == nullptr) {
+    constexpr std::uint32_t slots = mpso::flyable_detail::slots_for(kFlyableNodes);
+    constexpr std::uint32_t bucket_words = mpso::kFlyableBuckets * mpso::flyable_bucket_words(kFlyableCells);
+    // NOLINTBEGIN(cppcoreguidelines-no-malloc): calloc's untouched pages cost nothing
+    void* nodes = std::calloc(kFlyableNodes, sizeof(mpso::FlyableNode));
+    void* slot = std::calloc(slots, sizeof(std::uint32_t));
+    void* heap = std::calloc(kFlyableNodes, sizeof(std::uint32_t));
+    void* to_goal = std::calloc(kFlyableCells, sizeof(std::uint16_t));
+    void* buckets = std::calloc(bucket_words, sizeof(std::uint32_t));
+    if (nodes == nullptr || slot == nullptr || heap == nullptr || to_goal == nullptr || buckets == nullptr) {
+      for (void* p : {nodes, slot, heap, to_goal, buckets}) std::free(p);
+      return nullptr;
+    }
+    // NOLINTEND(cppcoreguidelines-no-malloc)
+    store = mpso::FlyableStore{static_cast<mpso::FlyableNode*>(nodes),
+                               static_cast<std::uint32_t*>(slot),
+                               static_cast<std::uint32_t*>(heap),
+                               kFlyableNodes,
+                               slots - 1U,
+                               0U,
+                               static_cast<std::uint16_t*>(to_goal),
+                               static_cast<std::uint32_t*>(buckets),
+                               kFlyableCells};
+  }
+  return &store;
+}
+
 template <int NX, int NY, int NZ>
 Workspace<NX, NY, NZ>& workspace() {
   static Workspace<NX, NY, NZ> ws;  // static storage: never on the stack
@@ -127,7 +165,9 @@ RunOutcome run_on(const RunRequest& req) {
 
   t0 = std::chrono::steady_clock::now();
   auto& planner = ws.planner;
-  out.status = planner.start(ws.grid, s.start, s.goal, req.params, req.seed, &ws.guide);
+  const bool limits = mpso::FlightLimits(req.params.max_climb_deg, req.params.max_descent_deg, req.params.max_turn_deg).any();
+  out.status = planner.start(ws.grid, s.start, s.goal, req.params, req.seed, &ws.guide,
+                             limits ? flyable_store() : nullptr);
   if (out.status != mpso::Status::kOk) return out;
   // One evaluation per step: the same search as plan() (the budget only cuts
   // the work into pieces), sampled after every iteration for the plot.
@@ -153,6 +193,11 @@ RunOutcome run_on(const RunRequest& req) {
   out.stop = p.stop_reason;
   out.result.evaluations = p.evaluations;
   out.guide_turns = planner.guide_turns();
+  if (std::getenv("MPSO_DEBUG_FLY") != nullptr && planner.flyable_search_ran())
+    std::fprintf(stderr, "fly: state %d relaxed %u expanded %u nodes %u turns %d K %d H %d\n",
+                 static_cast<int>(planner.flyable_search().state()), planner.flyable_search().relaxed(), planner.flyable_search().expanded(),
+                 planner.flyable_search().nodes_used(), planner.flyable_turns(), planner.flyable_search().lattice().half(),
+                 planner.flyable_search().lattice().size());
   out.waypoints = planner.waypoints();
   if (st == mpso::Status::kOk) {
     out.result.length = p.best.length;

@@ -3,7 +3,9 @@
  * Fixed-size, statically allocated instances: MPSO_C_INSTANCES planners, each
  * with its own occupancy grid of MPSO_C_GRID_X x _Y x _Z cells, a reachability
  * scratch (one bit plane and 1/31 of a plane of marks) for the proof, the guide scratch (two bit planes, lent to every
- * search, as on the host), MPSO_C_MAX_PARTICLES particles of up to
+ * search, as on the host), the flight-limit lattice's store (MPSO_C_FLYABLE_NODES states of 32 bytes
+ * and 3 bytes a grid cell; 0, the default, lends none: then a search with flight limits that finds no
+ * flyable path ends MPSO_FLYABLE_UNDECIDED, never MPSO_NOT_FLYABLE), MPSO_C_MAX_PARTICLES particles of up to
  * MPSO_C_MAX_WAYPOINTS waypoints. The capacities are macros an integrator may
  * define (the same values for mpso_c.cpp and every file that includes this
  * header; CMake: the MPSO_C_* cache variables). No heap, no exceptions, and no static
@@ -52,6 +54,9 @@ extern "C" {
 #define MPSO_C_MAX_WAYPOINTS 8 /* intermediate waypoints; a path has up to MPSO_C_MAX_WAYPOINTS + 2 points */
 #endif
 #define MPSO_C_MAX_PATH_POINTS (MPSO_C_MAX_WAYPOINTS + 2)
+#ifndef MPSO_C_FLYABLE_NODES
+#define MPSO_C_FLYABLE_NODES 0 /* states of the flight-limit lattice search (32 bytes each), 0 = no lattice */
+#endif
 #ifndef MPSO_C_INSTANCES
 #define MPSO_C_INSTANCES 2
 #endif
@@ -71,9 +76,10 @@ typedef enum mpso_status {
   MPSO_UNREACHABLE = 10,    /* proven: no free route joins start and goal */
   MPSO_NO_PATH_FOUND = 11,  /* the search ended without a collision-free path */
   MPSO_ROUTE_OVER_CAPACITY = 12, /* no free path; the guide route needs more than MPSO_C_MAX_WAYPOINTS */
-  MPSO_NOT_FLYABLE = 13,    /* free paths found, none within the climb, descent and turn limits */
+  MPSO_NOT_FLYABLE = 13,    /* proven: no path of the flight-limit lattice joins start and goal within the limits */
   MPSO_GRID_CHANGED = 14,   /* the grid was written after mpso_start: the search ended, no path */
-  MPSO_STATUS_COUNT = 15    /* new values are added before it: every status keeps its number */
+  MPSO_FLYABLE_UNDECIDED = 15, /* no path within the flight limits found, none proven impossible */
+  MPSO_STATUS_COUNT = 16    /* new values are added before it: every status keeps its number */
 } mpso_status;
 
 typedef enum mpso_stop_reason {
@@ -81,7 +87,8 @@ typedef enum mpso_stop_reason {
   MPSO_STOP_CONVERGED = 1,
   MPSO_STOP_ITERATION_LIMIT = 2,
   MPSO_STOP_EVALUATION_LIMIT = 3,
-  MPSO_STOP_PROVEN_UNREACHABLE = 4
+  MPSO_STOP_PROVEN_UNREACHABLE = 4,
+  MPSO_STOP_PROVEN_NOT_FLYABLE = 5 /* the flight-limit lattice holds no path (MPSO_NOT_FLYABLE) */
 } mpso_stop_reason;
 
 typedef struct mpso_cell {

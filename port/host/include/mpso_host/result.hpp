@@ -4,7 +4,8 @@
 // keys marked [frame] are there only for a scenario with a frame):
 //
 //   "schema"              "mpso-result/1"
-//   "status"              mpso::status_name(): "ok", "no_path", "unreachable", "route_over_capacity", "not_flyable"
+//   "status"              mpso::status_name(): "ok", "no_path", "unreachable", "route_over_capacity", "not_flyable",
+//                         "flyable_undecided"
 //   "length"              path length in cells (float), null without a path
 //   "waypoints"           [[x, y, z], ...] cells: the start, the path's points, the goal; [] without a path
 //   "waypoints_m"         [frame] ENU metres per waypoint (frame.hpp); [] without a path

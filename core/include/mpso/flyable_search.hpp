@@ -1,0 +1,588 @@
+// A route that knows the flight limits (issue 17): a search over
+// (cell, heading) states of a lattice of motion primitives, as lattice
+// planners (Pivtoraiko and Kelly) and hybrid A* do, so that a climb between
+// two walls can zig-zag where a grid route would go straight up.
+//
+// The lattice, made from the limits (FlyableLattice):
+//  - a move goes from a cell centre c to c + d, d a primitive integer vector
+//    (gcd 1) of the block [-K, K]^3, whose climb or descent is within the
+//    limit, and whose straight segment is free by the exact segment rule
+//    (segment.hpp);
+//  - a state is (cell, the last move's d); two consecutive moves are allowed
+//    when the turn between them is within the turn limit; the first move from
+//    the start has no turn, nor has the goal (as in flight_limits.hpp);
+//  - K = 2 (98 directions of the 5x5x5 block) unless a climb or descent limit
+//    is below the block's gentlest slope (19.47 degrees): then K = 3 (gentlest
+//    13.26) or K = 4 (10.02). Below 10.02 degrees the lattice has no move
+//    that climbs (or descends): decides() is false when the start and goal
+//    are at different heights, and an exhausted search proves nothing.
+// Every test is the planner's own (FlightLimits on integer differences, which
+// are exact in float; count_blocked_cells), so a route this search returns is
+// a path the evaluator scores as feasible.
+//
+// The search: A* on the Euclidean distance (admissible: every move is a
+// straight segment), weighted by kWeight so that a route is found after far
+// fewer expansions than an optimal one needs (the swarm and the refinement
+// shorten it afterwards), with a small cost per heading change (fewer turning
+// points for the same length). Ties are broken by the larger g, then by the
+// node's number, so the order of expansion, and the route, are the same bits
+// on every target. Exhausting the open list without reaching the goal
+// expands every state reachable from the start: then no path along the
+// lattice within the limits exists (exhausted()).
+//
+// The search's heuristic is the exact cost to the goal without the turn
+// limit, from a turn-free pass over cells first (Dial's algorithm with
+// buckets of one cell, costs in 1/16 cells rounded down, so it never
+// overestimates); a cell from which even that pass cannot reach the goal is
+// never entered, and a start it cannot reach ends the search at once,
+// proven (the vertical shaft: no state is expanded).
+//
+// Memory: the caller's FlyableStore, any capacity: per state (node) 20
+// bytes, two hash slots (8 bytes) and a heap entry (4 bytes), 32 bytes; per
+// cell of the extent 2 bytes of cost and 8 bucket bits, 3 bytes
+// (FlyableScratch<N, Cells> holds them statically: at 25^3 with 1024 states
+// 79 KB). A search that needs more states or cells than the store holds
+// ends over_capacity(): not a proof.
+//
+// Work: one step() relaxes one cell of the turn-free pass (at most H moves,
+// H <= 578 primitives, each one segment walk of at most 3 K + 4 cell events,
+// plus a scan of at most one bucket plane, C / 32 words for C cells) or
+// expands one state (at most H moves, each a turn test, a segment walk and a
+// hash probe, plus a heap update of log2(N) swaps). A whole search: at most
+// C cell steps, plus C / 32 words per bucket of the pass (one bucket per cell
+// of the longest cost), plus N expansions. route() then costs at most L * 32 segment walks of at most
+// the route's length each (L the lattice route's moves).
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "mpso/cell.hpp"
+#include "mpso/flight_limits.hpp"
+#include "mpso/lattice.hpp"
+#include "mpso/segment.hpp"
+#include "mpso/vec3.hpp"
+
+namespace mpso {
+
+struct FlyableNode {
+  std::uint32_t cell;    // x + X (y + Y z) over the grid's extent
+  std::uint32_t parent;  // node number, kNoNode for the start
+  std::uint32_t heap;    // position in the open heap, kNoNode once closed
+  float g;               // cost from the start (length + turn costs)
+  std::uint16_t heading; // primitive of the move that arrived, kNoHeading at the start
+  std::uint16_t unused;
+};
+
+// Views of the caller's arrays: `slots` has slot_mask + 1 entries, a power of
+// two of at least 2 capacity, all 0 before the first search (a search leaves
+// them 0 again when the next one begins).
+struct FlyableStore {
+  FlyableNode* nodes;
+  std::uint32_t* slots;  // node number + 1, 0 = empty
+  std::uint32_t* heap;   // node numbers, a binary heap on (f, -g, number)
+  std::uint32_t capacity;
+  std::uint32_t slot_mask;
+  std::uint32_t used;    // nodes of the last search (their slots are cleared by the next)
+  // The turn-free pass, for up to cell_capacity cells of the extent:
+  std::uint16_t* to_goal;   // a cell's cost to the goal in 1/16 cells, rounded down; 0xFFFF: out of reach
+  std::uint32_t* buckets;   // kFlyableBuckets bit planes of flyable_bucket_words(cell_capacity) words
+  std::uint32_t cell_capacity;
+};
+
+// The turn-free pass keeps its open cells in 8 rotating bit planes, one per
+// whole cell of cost (a move costs 1 to 6.93 cells, so 8 planes never wrap
+// onto an open one).
+constexpr int kFlyableBuckets = 8;
+constexpr std::uint32_t flyable_bucket_words(std::uint32_t cells) { return (cells + 31U) / 32U; }
+
+namespace flyable_detail {
+constexpr std::uint32_t slots_for(std::uint32_t nodes) {
+  std::uint32_t s = 1U;
+  while (s < 2U * nodes) s *= 2U;
+  return s;
+}
+}  // namespace flyable_detail
+
+// Static storage for N nodes and a grid of Cells cells (constant-initialised:
+// lands in .bss). Not to be copied: the store points into it.
+template <std::uint32_t N, std::uint32_t Cells>
+struct FlyableScratch {
+  static_assert(N >= 1U && N <= (1U << 28), "FlyableScratch size out of range");
+  static constexpr std::uint32_t kNodes = N;
+  static constexpr std::uint32_t kSlots = flyable_detail::slots_for(N);
+  FlyableNode nodes[N]{};
+  std::uint32_t slots[kSlots]{};
+  std::uint32_t heap[N]{};
+  std::uint16_t to_goal[Cells]{};
+  std::uint32_t buckets[kFlyableBuckets * flyable_bucket_words(Cells)]{};
+  FlyableStore store{};
+  FlyableStore* get() {
+    if (store.nodes == nullptr) store = FlyableStore{nodes, slots, heap, N, kSlots - 1U, 0U, to_goal, buckets, Cells};
+    return &store;
+  }
+};
+
+struct FlyablePrimitive {
+  std::int8_t d[3];
+  float length;
+};
+
+// The motion primitives allowed by the climb and descent limits.
+class FlyableLattice {
+ public:
+  static constexpr int kMaxPrimitives = 578;  // primitive vectors of [-4, 4]^3
+
+  void build(const FlightLimits& limits) {
+    half_ = 2;
+    // The gentlest climb of block K is 1 / sqrt(2 K^2) (the move (K, K, 1)).
+    while (half_ < 4 && (too_gentle(limits, 1) || too_gentle(limits, -1))) ++half_;
+    count_ = 0;
+    climbs_ = false;
+    descends_ = false;
+    const int k = half_;
+    for (int dz = -k; dz <= k; ++dz)
+      for (int dy = -k; dy <= k; ++dy)
+        for (int dx = -k; dx <= k; ++dx) {
+          if (gcd(gcd(abs_of(dx), abs_of(dy)), abs_of(dz)) != 1) continue;
+          const Vec3 d(static_cast<float>(dx), static_cast<float>(dy), static_cast<float>(dz));
+          if (limits.segment_excess(Vec3::Zero(), d) != 0.0F) continue;
+          FlyablePrimitive& p = primitives_[count_++];
+          p.d[0] = static_cast<std::int8_t>(dx);
+          p.d[1] = static_cast<std::int8_t>(dy);
+          p.d[2] = static_cast<std::int8_t>(dz);
+          p.length = std::sqrt(static_cast<float>(dx * dx + dy * dy + dz * dz));
+          climbs_ = climbs_ || dz > 0;
+          descends_ = descends_ || dz < 0;
+        }
+  }
+
+  int size() const { return count_; }
+  int half() const { return half_; }
+  const FlyablePrimitive& operator[](int i) const { return primitives_[i]; }
+  Vec3 direction(int i) const {
+    return Vec3(static_cast<float>(primitives_[i].d[0]), static_cast<float>(primitives_[i].d[1]),
+                static_cast<float>(primitives_[i].d[2]));
+  }
+  // The lattice can join start and goal heights at all: an exhausted search is a proof.
+  bool decides(const Cell& start, const Cell& goal) const {
+    return (goal.z <= start.z || climbs_) && (goal.z >= start.z || descends_);
+  }
+
+ private:
+  static int abs_of(int v) { return v < 0 ? -v : v; }
+  static int gcd(int a, int b) {
+    while (b != 0) {
+      const int t = a % b;
+      a = b;
+      b = t;
+    }
+    return a;
+  }
+  // Every climbing (sign 1) or descending (-1) move of block half_ breaks the
+  // limit, while the next block would have one within it.
+  bool too_gentle(const FlightLimits& limits, int sign) const {
+    const float k = static_cast<float>(half_);
+    const Vec3 gentlest(k, k, static_cast<float>(sign));
+    return limits.segment_excess(Vec3::Zero(), gentlest) != 0.0F;
+  }
+
+  FlyablePrimitive primitives_[kMaxPrimitives]{};
+  int count_ = 0;
+  int half_ = 2;
+  bool climbs_ = false;
+  bool descends_ = false;
+};
+
+template <class Grid>
+class FlyableSearch {
+ public:
+  static constexpr std::uint32_t kNoNode = 0xFFFFFFFFU;
+  static constexpr std::uint16_t kNoHeading = 0xFFFFU;
+  static constexpr float kWeight = 1.1F;       // on the distance to the goal: see the file comment
+  static constexpr float kTurnCost = 0.0F;     // per heading change, in cells
+
+  enum class State : std::uint8_t { kIdle, kToGoal, kSearching, kFound, kExhausted, kOverCapacity };
+
+  // Starts a search from `start` to `goal`; the store's slots of the last
+  // search are cleared first (at most its node count of probes).
+  void begin(const Grid& grid, const Cell& start, const Cell& goal, const FlightLimits& limits,
+             FlyableStore& store) {
+    grid_ = &grid;
+    store_ = &store;
+    limits_ = limits;
+    lattice_.build(limits);
+    start_ = start;
+    goal_ = goal;
+    extent_ = grid.extent();
+    clear_slots();
+    heap_size_ = 0;
+    expanded_ = 0;
+    relaxed_ = 0;
+    found_ = kNoNode;
+    const std::uint32_t cells = static_cast<std::uint32_t>(extent_.x) * static_cast<std::uint32_t>(extent_.y) *
+                                static_cast<std::uint32_t>(extent_.z);
+    if (store.capacity < 1U || store.cell_capacity < cells) {
+      state_ = State::kOverCapacity;
+      return;
+    }
+    // The turn-free pass first: every cell's cost to the goal over the same
+    // moves without the turn limit, a lower bound on the real one.
+    for (std::uint32_t i = 0; i < cells; ++i) store.to_goal[i] = kUnreached;
+    bucket_words_ = flyable_bucket_words(cells);
+    for (std::uint32_t i = 0; i < kFlyableBuckets * bucket_words_; ++i) store.buckets[i] = 0U;
+    for (std::uint32_t& c : bucket_count_) c = 0U;
+    bucket_ = 0;
+    scan_word_ = 0;
+    store.to_goal[index_of(goal)] = 0U;
+    bucket_add(index_of(goal), 0U);
+    state_ = State::kToGoal;
+  }
+
+  // One unit: a cell of the turn-free pass, or an expansion of the search;
+  // true while either goes on.
+  bool step() {
+    if (state_ == State::kToGoal) {
+      relax_one();
+      return true;
+    }
+    if (state_ != State::kSearching) return false;
+    if (heap_size_ == 0U) {
+      state_ = State::kExhausted;
+      return false;
+    }
+    const std::uint32_t current = pop();
+    FlyableNode& node = store_->nodes[current];
+    ++expanded_;
+    if (node.cell == index_of(goal_)) {
+      found_ = current;
+      state_ = State::kFound;
+      return false;
+    }
+    const Cell c = cell_of(node.cell);
+    const std::uint16_t heading = node.heading;
+    const float g = node.g;
+    const Vec3 in = heading == kNoHeading ? Vec3::Zero() : lattice_.direction(heading);
+    for (int j = 0; j < lattice_.size(); ++j) {
+      const FlyablePrimitive& p = lattice_[j];
+      const Cell next{c.x + p.d[0], c.y + p.d[1], c.z + p.d[2]};
+      if (next.x < 0 || next.y < 0 || next.z < 0 || next.x >= extent_.x || next.y >= extent_.y ||
+          next.z >= extent_.z)
+        continue;
+      if (heading != kNoHeading && j != heading && limits_.turn_excess(in, lattice_.direction(j)) != 0.0F) continue;
+      const float cost = g + p.length + (heading != kNoHeading && j != heading ? kTurnCost : 0.0F);
+      const std::uint32_t key = index_of(next);
+      if (store_->to_goal[key] == kUnreached) continue;  // the goal is out of reach from there
+      const std::uint32_t existing = find(key, static_cast<std::uint16_t>(j));
+      if (existing != kNoNode) {
+        FlyableNode& e = store_->nodes[existing];
+        if (e.heap == kNoNode || !(cost < e.g)) continue;  // closed, or no better
+        if (!free_move(c, next)) continue;
+        e.g = cost;
+        e.parent = current;
+        sift_up(e.heap);
+        continue;
+      }
+      if (!free_move(c, next)) continue;
+      if (store_->used == store_->capacity) {
+        state_ = State::kOverCapacity;
+        return false;
+      }
+      push(add(key, static_cast<std::uint16_t>(j), current, cost));
+    }
+    return true;
+  }
+
+  State state() const { return state_; }
+  bool found() const { return state_ == State::kFound; }
+  // The search expanded every reachable state: no lattice route exists.
+  bool exhausted() const { return state_ == State::kExhausted; }
+  bool over_capacity() const { return state_ == State::kOverCapacity; }
+  // An exhausted search proves that no flyable path exists (see the file comment).
+  bool decides() const { return lattice_.decides(start_, goal_); }
+  std::uint32_t expanded() const { return expanded_; }
+  std::uint32_t relaxed() const { return relaxed_; }
+  std::uint32_t nodes_used() const { return store_ == nullptr ? 0U : store_->used; }
+  const FlyableLattice& lattice() const { return lattice_; }
+
+  // After found(): the route's turning points (start and goal excluded),
+  // `emit(k, point)` for k < max, shortened first: from each anchor the
+  // farthest of the next 32 route points that a free segment within the
+  // limits reaches, keeping the turn at the anchor and the turn into the
+  // route after it within the limit, so the result is still feasible.
+  // Returns the number of turning points (more than max: only max emitted).
+  template <class Emit>
+  int route(int max, Emit&& emit) const {
+    int count = 0;  // lattice points, start and goal included
+    for (std::uint32_t n = found_; n != kNoNode; n = store_->nodes[n].parent) ++count;
+    int turns = 0;
+    int anchor = 0;
+    Vec3 heading = Vec3::Zero();
+    PointWindow window(*this, count);
+    while (anchor < count - 1) {
+      window.cover(anchor);
+      const Cell a = window.at(anchor);
+      int best = anchor + 1;
+      const int far = anchor + kShortcutWindow < count - 1 ? anchor + kShortcutWindow : count - 1;
+      for (int j = far; j > anchor + 1; --j) {
+        const Cell b = window.at(j);
+        const Vec3 d = cell_centre(b) - cell_centre(a);
+        if (limits_.segment_excess(Vec3::Zero(), d) != 0.0F) continue;
+        if (limits_.turn_excess(heading, d) != 0.0F) continue;
+        if (j < count - 1) {
+          const Vec3 out = cell_centre(window.at(j + 1)) - cell_centre(b);
+          if (limits_.turn_excess(d, out) != 0.0F) continue;
+        }
+        if (!segment_free(*grid_, lattice_point(a), lattice_point(b))) continue;
+        best = j;
+        break;
+      }
+      heading = cell_centre(window.at(best)) - cell_centre(a);
+      anchor = best;
+      if (anchor < count - 1) {
+        if (turns < max) emit(turns, cell_centre(window.at(anchor)));
+        ++turns;
+      }
+    }
+    return turns;
+  }
+
+ private:
+  static constexpr int kShortcutWindow = 32;
+
+  // The route's points, read through the parent links (goal to start) a
+  // window at a time: cover(i) holds points i .. i + kShortcutWindow + 1.
+  class PointWindow {
+   public:
+    PointWindow(const FlyableSearch& s, int count) : s_(s), count_(count) {}
+    void cover(int i) {
+      if (i >= first_ && i + kShortcutWindow + 1 < first_ + kSize) return;
+      first_ = i;
+      std::uint32_t n = s_.found_;
+      for (int k = count_ - 1; k >= i; --k) {
+        if (k < i + kSize) cells_[k - i] = s_.cell_of(s_.store_->nodes[n].cell);
+        n = s_.store_->nodes[n].parent;
+      }
+    }
+    Cell at(int i) const { return cells_[i - first_]; }
+
+   private:
+    static constexpr int kSize = 4 * kShortcutWindow;
+    const FlyableSearch& s_;
+    int count_;
+    int first_ = -kSize - 1;
+    Cell cells_[kSize]{};
+  };
+
+  static constexpr std::uint16_t kUnreached = 0xFFFFU;
+  static constexpr std::uint16_t kSaturated = 0xFFFEU;  // 4095.9 cells or more
+
+  // A move's cost in 1/16 cells, rounded down (so sums stay lower bounds).
+  static std::uint16_t sixteenths(float length) { return static_cast<std::uint16_t>(length * 16.0F); }
+  float heuristic(std::uint32_t cell) const {
+    return kWeight * (static_cast<float>(store_->to_goal[cell]) * (1.0F / 16.0F));
+  }
+
+  // Bucket b of the turn-free pass holds the open cells whose cost is
+  // b cells (rounded down), in plane b mod 8.
+  std::uint32_t* plane(std::uint32_t b) const {
+    return store_->buckets + static_cast<std::size_t>(b % kFlyableBuckets) * bucket_words_;
+  }
+  void bucket_add(std::uint32_t cell, std::uint32_t b) {
+    plane(b)[cell / 32U] |= 1U << (cell % 32U);
+    ++bucket_count_[b % kFlyableBuckets];
+  }
+  void bucket_remove(std::uint32_t cell, std::uint32_t b) {
+    plane(b)[cell / 32U] &= ~(1U << (cell % 32U));
+    --bucket_count_[b % kFlyableBuckets];
+  }
+
+  // One cell of the turn-free pass: Dial's algorithm from the goal,
+  // backwards (the cell before c along move d is c - d). Every move costs at
+  // least one cell, so the open cells of the lowest bucket are final and are
+  // taken in cell order. Finding the next one may scan the rest of a plane
+  // (at most bucket_words_ words). When it ends, the search proper starts, or
+  // ends at once when the start cannot reach the goal even without the turn
+  // limit.
+  void relax_one() {
+    FlyableStore& st = *store_;
+    std::uint32_t ci = kNoNode;
+    while (ci == kNoNode) {
+      std::uint32_t pending = 0U;
+      for (std::uint32_t c : bucket_count_) pending += c;
+      if (pending == 0U) {
+        if (st.to_goal[index_of(start_)] == kUnreached) {
+          state_ = State::kExhausted;
+          return;
+        }
+        state_ = State::kSearching;
+        push(add(index_of(start_), kNoHeading, kNoNode, 0.0F));
+        return;
+      }
+      std::uint32_t* words = plane(bucket_);
+      if (bucket_count_[bucket_ % kFlyableBuckets] == 0U) {
+        ++bucket_;  // this bucket is done (a saturated one may refill itself: see below)
+        scan_word_ = 0;
+        continue;
+      }
+      while (scan_word_ < bucket_words_ && words[scan_word_] == 0U) ++scan_word_;
+      if (scan_word_ == bucket_words_) {
+        scan_word_ = 0;  // only the saturated bucket gains cells behind its scan
+        continue;
+      }
+      const std::uint32_t w = words[scan_word_];
+      std::uint32_t bit = 0;
+      while (((w >> bit) & 1U) == 0U) ++bit;
+      ci = scan_word_ * 32U + bit;
+      bucket_remove(ci, bucket_);
+    }
+    ++relaxed_;
+    const Cell c = cell_of(ci);
+    const std::uint32_t here = st.to_goal[ci];
+    for (int j = 0; j < lattice_.size(); ++j) {
+      const FlyablePrimitive& p = lattice_[j];
+      const Cell before{c.x - p.d[0], c.y - p.d[1], c.z - p.d[2]};
+      if (!inside(before)) continue;
+      const std::uint32_t bi = index_of(before);
+      const std::uint32_t sum = here + sixteenths(p.length);
+      const std::uint16_t cost = static_cast<std::uint16_t>(sum < kSaturated ? sum : kSaturated);
+      const std::uint16_t old = st.to_goal[bi];
+      if (!(cost < old)) continue;
+      if (!free_move(before, c)) continue;
+      if (old != kUnreached) bucket_remove(bi, old / 16U);
+      st.to_goal[bi] = cost;
+      bucket_add(bi, cost / 16U);
+    }
+  }
+  bool inside(const Cell& c) const {
+    return c.x >= 0 && c.y >= 0 && c.z >= 0 && c.x < extent_.x && c.y < extent_.y && c.z < extent_.z;
+  }
+
+  static LatticePoint lattice_point(const Cell& c) {
+    return LatticePoint{c.x * kLatticeScale, c.y * kLatticeScale, c.z * kLatticeScale};
+  }
+  bool free_move(const Cell& a, const Cell& b) const {
+    return count_blocked_cells(*grid_, lattice_point(a), lattice_point(b), 1U) == 0U;
+  }
+
+  std::uint32_t index_of(const Cell& c) const {
+    return static_cast<std::uint32_t>(c.x) +
+           static_cast<std::uint32_t>(extent_.x) *
+               (static_cast<std::uint32_t>(c.y) + static_cast<std::uint32_t>(extent_.y) * static_cast<std::uint32_t>(c.z));
+  }
+  Cell cell_of(std::uint32_t i) const {
+    const std::uint32_t ex = static_cast<std::uint32_t>(extent_.x);
+    const std::uint32_t ey = static_cast<std::uint32_t>(extent_.y);
+    return Cell{static_cast<std::int32_t>(i % ex), static_cast<std::int32_t>((i / ex) % ey),
+                static_cast<std::int32_t>(i / (ex * ey))};
+  }
+
+  // --- the state table: open addressing on (cell, heading) -----------------
+  std::uint32_t slot_of(std::uint32_t cell, std::uint16_t heading) const {
+    std::uint32_t h = cell * 0x9E3779B1U ^ (static_cast<std::uint32_t>(heading) * 0x85EBCA77U);
+    h ^= h >> 15;
+    return h & store_->slot_mask;
+  }
+  std::uint32_t find(std::uint32_t cell, std::uint16_t heading) const {
+    for (std::uint32_t s = slot_of(cell, heading);; s = (s + 1U) & store_->slot_mask) {
+      const std::uint32_t v = store_->slots[s];
+      if (v == 0U) return kNoNode;
+      const FlyableNode& n = store_->nodes[v - 1U];
+      if (n.cell == cell && n.heading == heading) return v - 1U;
+    }
+  }
+  std::uint32_t add(std::uint32_t cell, std::uint16_t heading, std::uint32_t parent, float g) {
+    const std::uint32_t number = store_->used++;
+    FlyableNode& n = store_->nodes[number];
+    n.cell = cell;
+    n.heading = heading;
+    n.parent = parent;
+    n.g = g;
+    n.heap = kNoNode;
+    n.unused = 0U;
+    std::uint32_t s = slot_of(cell, heading);
+    while (store_->slots[s] != 0U) s = (s + 1U) & store_->slot_mask;
+    store_->slots[s] = number + 1U;
+    return number;
+  }
+  // The last search's slots back to 0: each used node's slot is found by its
+  // probe sequence (the scan skips slots already cleared).
+  void clear_slots() {
+    FlyableStore& st = *store_;
+    for (std::uint32_t i = 0; i < st.used; ++i) {
+      const FlyableNode& n = st.nodes[i];
+      std::uint32_t s = slot_of(n.cell, n.heading);
+      for (std::uint32_t probes = 0; probes <= st.slot_mask && st.slots[s] != i + 1U; ++probes)
+        s = (s + 1U) & st.slot_mask;
+      if (st.slots[s] == i + 1U) st.slots[s] = 0U;
+    }
+    st.used = 0U;
+  }
+
+  // --- the open list: a binary heap of node numbers -------------------------
+  bool before(std::uint32_t a, std::uint32_t b) const {
+    const FlyableNode& x = store_->nodes[a];
+    const FlyableNode& y = store_->nodes[b];
+    const float fx = x.g + heuristic(x.cell);
+    const float fy = y.g + heuristic(y.cell);
+    if (fx != fy) return fx < fy;
+    if (x.g != y.g) return x.g > y.g;
+    return a < b;
+  }
+  void place(std::uint32_t pos, std::uint32_t n) {
+    store_->heap[pos] = n;
+    store_->nodes[n].heap = pos;
+  }
+  void push(std::uint32_t n) {
+    place(heap_size_, n);
+    sift_up(heap_size_++);
+  }
+  void sift_up(std::uint32_t pos) {
+    const std::uint32_t n = store_->heap[pos];
+    while (pos > 0U) {
+      const std::uint32_t up = (pos - 1U) / 2U;
+      if (!before(n, store_->heap[up])) break;
+      place(pos, store_->heap[up]);
+      pos = up;
+    }
+    place(pos, n);
+  }
+  std::uint32_t pop() {
+    const std::uint32_t top = store_->heap[0];
+    store_->nodes[top].heap = kNoNode;
+    if (--heap_size_ == 0U) return top;
+    const std::uint32_t n = store_->heap[heap_size_];
+    std::uint32_t pos = 0;
+    for (;;) {
+      const std::uint32_t l = 2U * pos + 1U;
+      if (l >= heap_size_) break;
+      const std::uint32_t r = l + 1U;
+      const std::uint32_t c = (r < heap_size_ && before(store_->heap[r], store_->heap[l])) ? r : l;
+      if (!before(store_->heap[c], n)) break;
+      place(pos, store_->heap[c]);
+      pos = c;
+    }
+    place(pos, n);
+    return top;
+  }
+
+  const Grid* grid_ = nullptr;
+  FlyableStore* store_ = nullptr;
+  FlightLimits limits_{};
+  FlyableLattice lattice_{};
+  Cell start_{0, 0, 0};
+  Cell goal_{0, 0, 0};
+  Cell extent_{0, 0, 0};
+  std::uint32_t heap_size_ = 0;
+  std::uint32_t relaxed_ = 0;
+  std::uint32_t bucket_ = 0;     // the turn-free pass's lowest open bucket
+  std::uint32_t scan_word_ = 0;  // where its scan of that bucket's plane stands
+  std::uint32_t bucket_words_ = 0;
+  std::uint32_t bucket_count_[kFlyableBuckets] = {};
+  std::uint32_t expanded_ = 0;
+  std::uint32_t found_ = kNoNode;
+  State state_ = State::kIdle;
+};
+
+}  // namespace mpso

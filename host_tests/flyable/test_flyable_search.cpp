@@ -1,0 +1,255 @@
+// The limit-aware lattice search (flyable_search.hpp) and the planner's use
+// of it, judged by the exhaustive reference of support/flyable_reference.hpp
+// (no core code) on small random worlds: the same existence answer on the
+// same lattice, routes within the limits by double atan2/acos, kNotFlyable
+// only where the reference proves that no path exists, kFlyableUndecided
+// where the lattice or the store cannot decide. Host only: the reference
+// needs the heap.
+#include <doctest/doctest.h>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mpso/mpso.hpp"
+#include "support/flight_check.hpp"
+#include "support/flyable_reference.hpp"
+
+namespace {
+
+constexpr int kEdge = 12;
+using Grid = mpso::OccupancyGrid<kEdge, kEdge, kEdge>;
+using Planner = mpso::Planner<Grid, 10, 64>;
+using Scratch = mpso::FlyableScratch<kEdge * kEdge * kEdge * 60, kEdge * kEdge * kEdge>;
+
+Grid g_grid;
+Planner::Scratch g_guide;
+Scratch g_fly;
+Planner g_planner;
+
+struct Limits {
+  float climb, descent, turn;
+};
+// 40/30/75 (a multicopter), gentler sets, one below the 5x5x5 block's
+// gentlest climb (K = 3) and one with no turn limit. None is an angle that
+// lattice moves meet exactly (45 or 60 degrees): the core refuses an angle
+// within 2^-16 of its limit (flight_limits.hpp), the reference accepts it.
+constexpr Limits kLimitSets[] = {{40, 30, 75}, {30, 30, 58}, {25, 20, 44}, {44, 44, 100}, {15, 15, 75}, {35, 35, 0}};
+
+struct World {
+  std::vector<std::uint8_t> occ;
+  mpso::Cell start{0, 0, 0}, goal{0, 0, 0};
+};
+
+// Random boxes; with `slab`, also a floor of two cells across the grid
+// with a few small holes, the start below it and the goal above: through a
+// one-cell hole no climb within 40 degrees passes, through a wider one some
+// do, so both answers are common.
+World random_world(mpso::Xorshift32& rng, int boxes, bool slab = false) {
+  World w;
+  REQUIRE(g_grid.reset(kEdge, kEdge, kEdge) == mpso::Status::kOk);
+  w.occ.assign(kEdge * kEdge * kEdge, 0);
+  const auto pick = [&rng](int n) { return static_cast<int>(rng.below(static_cast<std::uint32_t>(n))); };
+  const auto mark = [&w](int x, int y, int z, bool on) {
+    w.occ[static_cast<std::size_t>(x + kEdge * (y + kEdge * z))] = on ? 1 : 0;
+    g_grid.set(x, y, z, on);
+  };
+  if (slab) {
+    for (int z = 5; z <= 6; ++z)
+      for (int y = 0; y < kEdge; ++y)
+        for (int x = 0; x < kEdge; ++x) mark(x, y, z, true);
+    for (int h = 1 + pick(3); h > 0; --h) {
+      const int size = 1 + pick(3), hx = pick(kEdge - size), hy = pick(kEdge - size);
+      for (int z = 5; z <= 6; ++z)
+        for (int y = hy; y < hy + size; ++y)
+          for (int x = hx; x < hx + size; ++x) mark(x, y, z, false);
+    }
+  }
+  for (int b = 0; b < boxes; ++b) {
+    const int lo_x = pick(kEdge), lo_y = pick(kEdge), lo_z = pick(kEdge);
+    const int hi_x = lo_x + pick(5), hi_y = lo_y + pick(5), hi_z = lo_z + pick(8);
+    for (int z = lo_z; z <= hi_z && z < kEdge; ++z)
+      for (int y = lo_y; y <= hi_y && y < kEdge; ++y)
+        for (int x = lo_x; x <= hi_x && x < kEdge; ++x) {
+          w.occ[static_cast<std::size_t>(x + kEdge * (y + kEdge * z))] = 1;
+          g_grid.set(x, y, z);
+        }
+  }
+  do {
+    w.start = mpso::Cell{pick(kEdge), pick(kEdge), slab ? pick(5) : pick(kEdge)};
+    w.goal = mpso::Cell{pick(kEdge), pick(kEdge), slab ? 7 + pick(5) : pick(kEdge)};
+  } while (g_grid.blocked(w.start) || g_grid.blocked(w.goal) || w.start == w.goal);
+  return w;
+}
+
+mpso_ref::RefResult reference(const World& w, const Limits& l) {
+  return mpso_ref::flyable_reference(w.occ, kEdge, kEdge, kEdge, {w.start.x, w.start.y, w.start.z},
+                                     {w.goal.x, w.goal.y, w.goal.z}, {l.climb, l.descent, l.turn}, 2);
+}
+
+mpso::Params limited(const Limits& l) {
+  mpso::Params p = mpso::tuned_preset();
+  p.max_climb_deg = l.climb;
+  p.max_descent_deg = l.descent;
+  p.max_turn_deg = l.turn;
+  return p;
+}
+
+// The planner's path: every segment free by the reference's exact test, every limit kept (double angles).
+std::string planner_path_fault(const World& w, const Limits& l) {
+  std::vector<std::array<double, 3>> pts;
+  for (int i = 0; i < g_planner.best_point_count(); ++i) {
+    const mpso::Vec3 p = g_planner.best_point(i);
+    pts.push_back({p.x(), p.y(), p.z()});
+  }
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    // Waypoints are on the 1/256 lattice, not cell centres: check them on the
+    // lattice scaled to integers by the reference's own cube test.
+    std::array<int, 3> a{}, b{};
+    bool centres = true;
+    for (int k = 0; k < 3; ++k) {
+      a[static_cast<std::size_t>(k)] = static_cast<int>(pts[i][static_cast<std::size_t>(k)]);
+      b[static_cast<std::size_t>(k)] = static_cast<int>(pts[i + 1][static_cast<std::size_t>(k)]);
+      centres = centres && a[static_cast<std::size_t>(k)] == pts[i][static_cast<std::size_t>(k)] &&
+                b[static_cast<std::size_t>(k)] == pts[i + 1][static_cast<std::size_t>(k)];
+    }
+    if (centres && !mpso_ref::ref_segment_free(w.occ, kEdge, kEdge, kEdge, a, b)) return "segment blocked";
+  }
+  return mpso_test::check_flight_limits(mpso_test::flight_angles(pts.data(), pts.size()), l.climb, l.descent, l.turn);
+}
+
+}  // namespace
+
+TEST_CASE("flyable search: the same existence answer as the exhaustive reference, routes within the limits") {
+  mpso::Xorshift32 rng(2026U);
+  int found = 0, proven_none = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    const Limits l = kLimitSets[trial % 6];
+    const World w = random_world(rng, trial % 3 == 2 ? 2 : 6 + trial % 10, trial % 3 == 2);
+    CAPTURE(trial);
+    const mpso_ref::RefResult ref = reference(w, l);
+    mpso::FlyableSearch<Grid> search;
+    search.begin(g_grid, w.start, w.goal, mpso::FlightLimits(l.climb, l.descent, l.turn), *g_fly.get());
+    std::uint32_t units = 0;
+    while (search.step()) REQUIRE(++units < 50U * kEdge * kEdge * kEdge * 60U);
+    REQUIRE_FALSE(search.over_capacity());
+    if (search.lattice().half() != 2) {
+      // A 15-degree limit takes the 7x7x7 block: a finer lattice than the
+      // reference's 5x5x5, so a path of the reference's is one of ours.
+      if (ref.found) CHECK(search.found());
+      continue;
+    }
+    CHECK(search.found() == ref.found);
+    if (!search.found()) {
+      CHECK(search.exhausted());
+      CHECK(search.decides());
+      ++proven_none;
+      continue;
+    }
+    ++found;
+    // The route's points, start and goal added, within the limits and free.
+    std::vector<std::array<double, 3>> pts{{double(w.start.x), double(w.start.y), double(w.start.z)}};
+    std::vector<mpso::Vec3> turns(64);
+    const int m = search.route(64, [&turns](int k, const mpso::Vec3& p) { turns[static_cast<std::size_t>(k)] = p; });
+    REQUIRE(m <= 64);
+    for (int k = 0; k < m; ++k) pts.push_back({turns[k].x(), turns[k].y(), turns[k].z()});
+    pts.push_back({double(w.goal.x), double(w.goal.y), double(w.goal.z)});
+    double length = 0.0;
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+      std::array<int, 3> a{}, b{};
+      for (std::size_t k = 0; k < 3; ++k) {
+        a[k] = static_cast<int>(pts[i][k]);
+        b[k] = static_cast<int>(pts[i + 1][k]);
+      }
+      CHECK(mpso_ref::ref_segment_free(w.occ, kEdge, kEdge, kEdge, a, b));
+      length += std::hypot(pts[i + 1][0] - pts[i][0], std::hypot(pts[i + 1][1] - pts[i][1], pts[i + 1][2] - pts[i][2]));
+    }
+    const std::string why =
+        mpso_test::check_flight_limits(mpso_test::flight_angles(pts.data(), pts.size()), l.climb, l.descent, l.turn);
+    CAPTURE(why);
+    CHECK(why.empty());
+    // Weighted A* and then shortened: never past the weight times the optimum.
+    CHECK(length <= static_cast<double>(mpso::FlyableSearch<Grid>::kWeight) * ref.length + 1.0);
+  }
+  // The worlds make both answers common, so neither half of the check is idle.
+  CHECK(found >= 30);
+  CHECK(proven_none >= 10);
+}
+
+TEST_CASE("flyable search: the planner answers ok exactly where the reference finds a path, not_flyable where none exists") {
+  mpso::Xorshift32 rng(77U);
+  int ok = 0, not_flyable = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const Limits l = kLimitSets[trial % 4];
+    const World w = random_world(rng, trial % 3 == 2 ? 2 : 8 + trial % 8, trial % 3 == 2);
+    CAPTURE(trial);
+    const mpso_ref::RefResult ref = reference(w, l);
+    const mpso::Status st = g_planner.plan(g_grid, w.start, w.goal, limited(l), 1U, &g_guide, g_fly.get());
+    if (ref.found) {
+      REQUIRE(st == mpso::Status::kOk);
+      const std::string why = planner_path_fault(w, l);
+      CAPTURE(why);
+      CHECK(why.empty());
+      CHECK(g_planner.best_cost().length <= ref.length + 1e-3);
+      ++ok;
+    } else {
+      // Unreachable even without limits is proven by the guide wave first.
+      CHECK((st == mpso::Status::kNotFlyable || st == mpso::Status::kUnreachable));
+      ++not_flyable;
+    }
+  }
+  CHECK(ok >= 20);
+  CHECK(not_flyable >= 5);
+}
+
+TEST_CASE("flyable search: a goal above a vertical shaft is proven not flyable by the turn-free pass alone") {
+  REQUIRE(g_grid.reset(kEdge, kEdge, kEdge) == mpso::Status::kOk);
+  g_grid.fill_box(mpso::CellBox{{0, 0, 4}, {kEdge - 1, kEdge - 1, 8}});
+  for (int z = 4; z <= 8; ++z) g_grid.set(mpso::Cell{6, 6, z}, false);
+  const mpso::Cell s{6, 6, 1}, d{6, 6, 10};
+  const Limits l{40, 30, 75};
+  const mpso::Status st = g_planner.plan(g_grid, s, d, limited(l), 1U, &g_guide, g_fly.get());
+  CHECK(st == mpso::Status::kNotFlyable);
+  CHECK(std::string(mpso::status_name(st)) == "not_flyable");
+  // The pass reached only the cells above the slab: no state was expanded.
+  CHECK(g_planner.flyable_search().expanded() == 0U);
+  CHECK(g_planner.flyable_search().relaxed() <= static_cast<std::uint32_t>(kEdge * kEdge * 4));
+  // Without the store the same search cannot prove it.
+  CHECK(g_planner.plan(g_grid, s, d, limited(l), 1U, &g_guide) == mpso::Status::kFlyableUndecided);
+}
+
+TEST_CASE("flyable search: limits gentler than the lattice can climb, and a store too small, decide nothing") {
+  REQUIRE(g_grid.reset(kEdge, kEdge, kEdge) == mpso::Status::kOk);
+  const mpso::Cell s{0, 0, 0}, d{0, 0, 11};
+  // 5 degrees: no move of the 9x9x9 block climbs that gently (10.02 is the
+  // gentlest): the lattice exhausts, and that proves nothing.
+  mpso::FlyableSearch<Grid> search;
+  search.begin(g_grid, s, d, mpso::FlightLimits(5.0F, 5.0F, 0.0F), *g_fly.get());
+  while (search.step()) {
+  }
+  CHECK(search.lattice().half() == 4);
+  CHECK(search.exhausted());
+  CHECK_FALSE(search.decides());
+  // The planner then never claims kNotFlyable.
+  const mpso::Status gentle = g_planner.plan(g_grid, s, d, limited({5, 5, 0}), 1U, &g_guide, g_fly.get());
+  CHECK((gentle == mpso::Status::kOk || gentle == mpso::Status::kFlyableUndecided));
+  // 12 degrees takes the 9x9x9 block too (10.02 climbs within it); 15 the 7x7x7 (13.26).
+  search.begin(g_grid, s, d, mpso::FlightLimits(12.0F, 12.0F, 0.0F), *g_fly.get());
+  CHECK(search.lattice().half() == 4);
+  CHECK(search.decides());
+  search.begin(g_grid, s, d, mpso::FlightLimits(15.0F, 40.0F, 0.0F), *g_fly.get());
+  CHECK(search.lattice().half() == 3);
+  search.begin(g_grid, s, d, mpso::FlightLimits(40.0F, 30.0F, 75.0F), *g_fly.get());
+  CHECK(search.lattice().half() == 2);
+  CHECK(search.lattice().size() == 52);  // of the 98: 16 level, 20 climbing within 40, 16 descending within 30
+  // A store of 4 states runs out at the first expansion: over capacity, no answer.
+  static mpso::FlyableScratch<4, kEdge * kEdge * kEdge> tiny;
+  search.begin(g_grid, mpso::Cell{0, 0, 2}, mpso::Cell{11, 11, 9}, mpso::FlightLimits(40.0F, 30.0F, 75.0F),
+               *tiny.get());
+  while (search.step()) {
+  }
+  CHECK(search.over_capacity());
+  CHECK_FALSE(search.found());
+  CHECK_FALSE(search.exhausted());
+}
