@@ -315,7 +315,7 @@ add_custom_target(flyable_worlds ALL DEPENDS ${FLYABLE_WORLDS})
 foreach(seed 1 2)
   add_test(NAME frontend_flyable_bar_seed${seed}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/flyable_bar.sh ${PLAN} ${CHECK} $<TARGET_FILE:check_flyable> 40,30,75
-            ${seed} ${FLYABLE_WORLDS})
+            ${seed} ${WORK} ${FLYABLE_WORLDS})
 endforeach()
 # A goal at the top of a one-cell shaft: only a vertical climb reaches it.
 cli_test(not_flyable_shaft --expect 3 --status not_flyable -- ${PLAN} ${DATA}/shaft.json --json --max-climb 40)
