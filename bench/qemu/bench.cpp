@@ -7,7 +7,10 @@
 // plan comes from a painted stack. Reachability and grid loading are outside
 // the measured region. Argument "quick": seed 1 only (the CTest smoke run).
 // One line per plan ("bench env=... preset=... scratch=0|1 seed=... length=..."),
-// the length in decimal to 9 significant digits and as its bits.
+// the length in decimal to 9 significant digits and as its bits. With flight
+// limits (preset tuned-limits: 40/30/75, the guide scratch and the
+// flight-limit lattice's store lent) on paper-env2 and on a 25^3 world of two
+// walls whose windows only a climb in turns between them joins.
 #include <cstdint>
 
 #include "decimal.h"
@@ -23,6 +26,27 @@ using Planner = mpso::Planner<Grid, 10, 8>;
 Grid g_grid;
 Planner g_planner;
 Planner::Scratch g_scratch;  // the guide's bit planes: static, never on the stack
+// The flight-limit lattice: 1536 states (48 KiB) and the grid's cells (46 KiB), as much as the STM32F405 (128 KB) holds beside the rest.
+using FlyScratch = mpso::FlyableScratch<1536, 25 * 25 * 25>;
+FlyScratch g_fly;
+
+// Two walls whose windows are 16 cells apart in height (the determinism
+// probe's climbing-walls world).
+void load_climbing_walls(Grid& g) {
+  g.reset(25, 25, 25);
+  g.fill_box(mpso::CellBox{{8, 0, 0}, {9, 24, 24}});
+  g.fill_box(mpso::CellBox{{8, 2, 2}, {9, 4, 4}}, false);
+  g.fill_box(mpso::CellBox{{16, 0, 0}, {17, 24, 24}});
+  g.fill_box(mpso::CellBox{{16, 20, 18}, {17, 22, 20}}, false);
+}
+
+mpso::Params limited() {
+  mpso::Params p = mpso::tuned_preset();
+  p.max_climb_deg = 40.0F;
+  p.max_descent_deg = 30.0F;
+  p.max_turn_deg = 75.0F;
+  return p;
+}
 
 void print(const char* s) { platform_write(s); }
 void kv(const char* k, std::uint64_t v) {
@@ -38,16 +62,25 @@ int main(int argc, char** argv) {
   platform_setup();
   const bool quick = argc > 1 && argv[1][0] == 'q';
   const std::uint32_t seeds = quick ? 1U : 5U;
-  const mpso::EnvironmentSpec* envs[] = {&mpso::kPaperEnv1, &mpso::kPaperEnv2};
+  struct Env {
+    const char* name;
+    const mpso::EnvironmentSpec* spec;  // null: the climbing walls
+    bool limits_only;
+  };
+  const Env envs[] = {{"paper-env1", &mpso::kPaperEnv1, false},
+                      {"paper-env2", &mpso::kPaperEnv2, false},
+                      {"climbing-walls", nullptr, true}};
   struct Preset {
     const char* name;
     mpso::Params params;
     bool scratch;
+    bool fly;
   };
   const Preset presets[] = {
-      {"paper", mpso::paper_preset(), false},
-      {"tuned", mpso::tuned_preset(), false},
-      {"tuned", mpso::tuned_preset(), true},
+      {"paper", mpso::paper_preset(), false, false},
+      {"tuned", mpso::tuned_preset(), false, false},
+      {"tuned", mpso::tuned_preset(), true, false},
+      {"tuned-limits", limited(), true, true},
   };
   print("bench-unit ");
   print(platform_counter_unit());
@@ -57,22 +90,31 @@ int main(int argc, char** argv) {
   kv("scratch_bytes", sizeof(Planner::Scratch));
   kv("grid_bytes", sizeof(Grid));
   kv("grid_bits_bytes", Grid::kByteCount);
+  kv("fly_bytes", sizeof(FlyScratch));
   print("\n");
   int failures = 0;
   int plans = 0;
-  for (const mpso::EnvironmentSpec* env : envs) {
-    if (mpso::load_environment(*env, g_grid) != mpso::Status::kOk) return 1;
+  for (const Env& env : envs) {
+    if (env.spec != nullptr) {
+      if (mpso::load_environment(*env.spec, g_grid) != mpso::Status::kOk) return 1;
+    } else {
+      load_climbing_walls(g_grid);
+    }
+    const mpso::Cell start = env.spec != nullptr ? env.spec->start : mpso::Cell{2, 12, 2};
+    const mpso::Cell goal = env.spec != nullptr ? env.spec->goal : mpso::Cell{22, 12, 22};
     for (const Preset& p : presets) {
+      if (env.limits_only && !p.fly) continue;
+      if (p.fly && env.spec == &mpso::kPaperEnv1) continue;  // paper-env2 and the walls are the rows asked for
       for (std::uint32_t seed = 1; seed <= seeds; ++seed) {
         platform_stack_paint();
         const std::uint64_t t0 = platform_counter();
-        const mpso::Status s =
-            g_planner.plan(g_grid, env->start, env->goal, p.params, seed, p.scratch ? &g_scratch : nullptr);
+        const mpso::Status s = g_planner.plan(g_grid, start, goal, p.params, seed, p.scratch ? &g_scratch : nullptr,
+                                              p.fly ? g_fly.get() : nullptr);
         const std::uint64_t t1 = platform_counter();
         const std::size_t stack = platform_stack_used();
         const mpso::Progress pr = g_planner.progress();
         print("bench env=");
-        print(env->name);
+        print(env.name);
         print(" preset=");
         print(p.name);
         kv("scratch", p.scratch ? 1U : 0U);

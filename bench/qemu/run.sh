@@ -6,8 +6,10 @@
 # instructions per full plan, per iteration and per fitness evaluation, the
 # painted-stack high-water mark, and .text/.data/.bss of the planner; and
 # results.csv next to it, one row per plan.
-# Rows: the paper preset, the tuned preset alone (scratch=0) and the tuned
-# preset with the guide scratch lent (scratch=1, the default configuration).
+# Rows: the paper preset, the tuned preset alone (scratch=0), the tuned
+# preset with the guide scratch lent (scratch=1, the default configuration),
+# and tuned-limits (40/30/75 with the flight-limit lattice's store) on
+# paper-env2 and a 25^3 climbing-walls world.
 # These are retired instructions in qemu, NOT cycles on silicon.
 #   MPSO_BENCH_TARGETS       instruction-count targets (bare metal, mps2 boards)
 #   MPSO_BENCH_SIZE_TARGETS  targets whose sizes are reported
@@ -158,6 +160,32 @@ done
         printf "| <= 2 KiB stack | %d B (alone: %d B) | %s |\n", st[1], st[0], verdict(st[1] <= 2048 && st[0] <= 2048)
         printf "| <= 16 KiB flash for the planner | %d B .text at -O3, %d B at -Os (alone: %d B, %d B) | %s |\n",
                o3, os, a3, as, verdict(os <= 16384) (o3 <= 16384 ? "" : " (at -Os only)")
+      }' "$tmp/cortex-m4f.txt"
+  fi
+  if [ -f "$tmp/cortex-m4f.txt" ]; then
+    echo
+    echo "## With flight limits (Cortex-M4F, tuned-limits: 40/30/75, guide scratch and lattice store lent)"
+    echo
+    echo 'The lattice store holds 1,536 states and the 25^3 grid'"'"'s cells (`FlyableScratch<1536, 15625>`).'
+    echo
+    awk '
+      /^bench-sizes/ { for (i = 2; i <= NF; ++i) { split($i, kv, "="); s[kv[1]] = kv[2] } }
+      /^bench env=.* preset=tuned-limits / {
+        for (i = 2; i <= NF; ++i) { split($i, kv, "="); v[kv[1]] = kv[2] }
+        e = v["env"]; if (!(e in n)) order[++envs] = e
+        n[e]++; c[e] += v["count"]; if (v["stack"] > st[e]) st[e] = v["stack"]; ok[e] += (v["status"] == "ok")
+      }
+      function verdict(b) { return b ? "met" : "**not met**" }
+      END {
+        ram = s["planner_bytes"] + s["scratch_bytes"] + s["fly_bytes"]
+        printf "| bar | measured | verdict |\n|---|---:|---|\n"
+        printf "| planner + scratch with limits at 25^3 <= 64 KiB RAM | %d B (planner %d + guide scratch %d + lattice store %d) | %s |\n",
+               ram, s["planner_bytes"], s["scratch_bytes"], s["fly_bytes"], verdict(ram <= 65536)
+        for (k = 1; k <= envs; ++k) {
+          e = order[k]
+          printf "| %s: solved, instructions, stack <= 2 KiB | %d of %d ok, %.0f instructions mean, %d B stack | %s |\n",
+                 e, ok[e], n[e], c[e] / n[e], st[e], verdict(st[e] <= 2048 && ok[e] == n[e])
+        }
       }' "$tmp/cortex-m4f.txt"
   fi
   if [ "${MPSO_BENCH_PROFILE:-1}" = "1" ] && echo " $count_targets " | grep -q " cortex-m4f "; then

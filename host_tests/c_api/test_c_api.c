@@ -336,10 +336,15 @@ static void test_flight_limits(void) {
   const mpso_cell low = {12, 12, 2};
   const mpso_cell high = {12, 12, 22};
   mpso_point pt;
-  CHECK(mpso_plan(p, low, high, &params, 1, &pr) == MPSO_NOT_FLYABLE);
+#if MPSO_C_FLYABLE_NODES > 0
+  const mpso_status shaft_status = MPSO_NOT_FLYABLE; /* proven by the flight-limit lattice */
+#else
+  const mpso_status shaft_status = MPSO_FLYABLE_UNDECIDED; /* no lattice store compiled in: no proof */
+#endif
+  CHECK(mpso_plan(p, low, high, &params, 1, &pr) == shaft_status);
   CHECK(no_path_fields(&pr)); /* collision-free paths were found, but none is handed out */
   CHECK(mpso_best_point_count(p) == 0);
-  CHECK(mpso_best_point(p, 0, &pt) == MPSO_NOT_FLYABLE);
+  CHECK(mpso_best_point(p, 0, &pt) == shaft_status);
   params.max_turn_deg = 200.0F;
   CHECK(mpso_plan(p, low, high, &params, 1, &pr) == MPSO_INVALID_PARAMETER);
 }

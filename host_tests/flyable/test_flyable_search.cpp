@@ -240,6 +240,12 @@ TEST_CASE("flyable search: limits gentler than the lattice can climb, and a stor
   CHECK(search.decides());
   search.begin(g_grid, s, d, mpso::FlightLimits(15.0F, 40.0F, 0.0F), *g_fly.get());
   CHECK(search.lattice().half() == 3);
+  search.begin(g_grid, s, d, mpso::FlightLimits(40.0F, 30.0F, 10.0F), *g_fly.get());
+  CHECK(search.lattice().half() == 3);  // a 10-degree turn limit: the 5x5x5 block turns by 15.79 at the finest
+  CHECK(search.decides());
+  search.begin(g_grid, s, d, mpso::FlightLimits(40.0F, 30.0F, 2.0F), *g_fly.get());
+  CHECK(search.lattice().half() == 4);
+  CHECK_FALSE(search.decides());  // 2 degrees: no block turns that finely
   search.begin(g_grid, s, d, mpso::FlightLimits(40.0F, 30.0F, 75.0F), *g_fly.get());
   CHECK(search.lattice().half() == 2);
   CHECK(search.lattice().size() == 52);  // of the 98: 16 level, 20 climbing within 40, 16 descending within 30

@@ -59,6 +59,7 @@ LargeGrid g_large_grid;
 mpso::ReachScratch<LargeGrid> g_large_scratch;
 LargePlanner g_large_planner;
 LargePlanner::Scratch g_large_guide;
+mpso::FlyableScratch<4096, 25 * 25 * 25> g_paper_fly;  // the flight-limit lattice, for plans with limits
 int g_sink = 0;  // results, so nothing is optimised away
 
 struct Job {
@@ -93,7 +94,7 @@ void empty_job() { g_sink = g_sink + 1; }
 
 template <class Grid, class Planner>
 void full_plans(Grid& grid, mpso::ReachScratch<Grid>& scratch, Planner& planner, typename Planner::Scratch& guide, std::uint32_t seeds,
-                std::uint16_t iterations) {
+                std::uint16_t iterations, mpso::FlyableStore* fly) {
   for (const mpso::EnvironmentSpec* env : {&mpso::kPaperEnv1, &mpso::kPaperEnv2}) {
     for (int pi = 0; pi < 3; ++pi) {
       for (std::uint32_t seed = 1; seed <= seeds; ++seed) {
@@ -107,13 +108,20 @@ void full_plans(Grid& grid, mpso::ReachScratch<Grid>& scratch, Planner& planner,
         p.guide_after = 1;  // with the guide route's scratch: its wave and tracing are on the stack too
         g_sink += static_cast<int>(planner.plan(grid, env->start, env->goal, p, seed, &guide));
         g_sink += static_cast<int>(planner.best_point(1).x());
+        if (fly == nullptr) continue;
+        // With flight limits and the lattice: its pass, its A* and its route on the stack too.
+        p.max_climb_deg = 40.0F;
+        p.max_descent_deg = 30.0F;
+        p.max_turn_deg = 75.0F;
+        g_sink += static_cast<int>(planner.plan(grid, env->start, env->goal, p, seed, &guide, fly));
+        g_sink += static_cast<int>(planner.best_point(1).x());
       }
     }
   }
 }
 
-void paper_job() { full_plans(g_paper_grid, g_paper_scratch, g_paper_planner, g_paper_guide, 3U, 40U); }
-void large_job() { full_plans(g_large_grid, g_large_scratch, g_large_planner, g_large_guide, 1U, 10U); }
+void paper_job() { full_plans(g_paper_grid, g_paper_scratch, g_paper_planner, g_paper_guide, 3U, 40U, g_paper_fly.get()); }
+void large_job() { full_plans(g_large_grid, g_large_scratch, g_large_planner, g_large_guide, 1U, 10U, nullptr); }
 
 void check_depth(const char* what, void (*job)(), std::size_t bound) {
   const std::size_t base = painted_depth(empty_job);

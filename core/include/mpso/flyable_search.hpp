@@ -12,10 +12,12 @@
 //    when the turn between them is within the turn limit; the first move from
 //    the start has no turn, nor has the goal (as in flight_limits.hpp);
 //  - K = 2 (98 directions of the 5x5x5 block) unless a climb or descent limit
-//    is below the block's gentlest slope (19.47 degrees): then K = 3 (gentlest
-//    13.26) or K = 4 (10.02). Below 10.02 degrees the lattice has no move
-//    that climbs (or descends): decides() is false when the start and goal
-//    are at different heights, and an exhausted search proves nothing.
+//    is below the block's gentlest slope (19.47 degrees) or the turn limit
+//    below its finest turn (15.79): then K = 3 (gentlest 13.26, finest 5.77)
+//    or K = 4 (10.02, 2.70). Below 10.02 degrees the lattice has no move that
+//    climbs (or descends), below 2.70 none that turns within the limit:
+//    decides() is false then (for a climb, when the start and goal are at
+//    different heights), and an exhausted search proves nothing.
 // Every test is the planner's own (FlightLimits on integer differences, which
 // are exact in float; count_blocked_cells), so a route this search returns is
 // a path the evaluator scores as feasible.
@@ -78,7 +80,16 @@ struct FlyableNode {
 // Views of the caller's arrays: `slots` has slot_mask + 1 entries, a power of
 // two of at least 2 capacity, all 0 before the first search (a search leaves
 // them 0 again when the next one begins).
+struct FlyablePrimitive {
+  std::int8_t d[3];
+  std::uint8_t length2;  // dx^2 + dy^2 + dz^2
+};
+
+// Primitive vectors of [-4, 4]^3: the most a lattice can have.
+constexpr int kMaxFlyablePrimitives = 578;
+
 struct FlyableStore {
+  FlyablePrimitive* primitives;  // kMaxFlyablePrimitives entries
   FlyableNode* nodes;
   std::uint32_t* slots;  // node number + 1, 0 = empty
   std::uint32_t* heap;   // node numbers, a binary heap on (f, -g, number)
@@ -112,6 +123,7 @@ struct FlyableScratch {
   static_assert(N >= 1U && N <= (1U << 28), "FlyableScratch size out of range");
   static constexpr std::uint32_t kNodes = N;
   static constexpr std::uint32_t kSlots = flyable_detail::slots_for(N);
+  FlyablePrimitive primitives[kMaxFlyablePrimitives]{};
   FlyableNode nodes[N]{};
   std::uint32_t slots[kSlots]{};
   std::uint32_t heap[N]{};
@@ -119,25 +131,24 @@ struct FlyableScratch {
   std::uint32_t buckets[kFlyableBuckets * flyable_bucket_words(Cells)]{};
   FlyableStore store{};
   FlyableStore* get() {
-    if (store.nodes == nullptr) store = FlyableStore{nodes, slots, heap, N, kSlots - 1U, 0U, to_goal, buckets, Cells};
+    if (store.nodes == nullptr)
+      store = FlyableStore{primitives, nodes, slots, heap, N, kSlots - 1U, 0U, to_goal, buckets, Cells};
     return &store;
   }
 };
 
-struct FlyablePrimitive {
-  std::int8_t d[3];
-  float length;
-};
-
-// The motion primitives allowed by the climb and descent limits.
+// The motion primitives allowed by the climb and descent limits, kept in
+// the caller's store (a planner without one pays nothing for them).
 class FlyableLattice {
  public:
-  static constexpr int kMaxPrimitives = 578;  // primitive vectors of [-4, 4]^3
-
-  void build(const FlightLimits& limits) {
+  void build(const FlightLimits& limits, FlyablePrimitive* table) {
+    primitives_ = table;
+    for (int i = 0; i < 49; ++i) root_[i] = std::sqrt(static_cast<float>(i));
     half_ = 2;
-    // The gentlest climb of block K is 1 / sqrt(2 K^2) (the move (K, K, 1)).
-    while (half_ < 4 && (too_gentle(limits, 1) || too_gentle(limits, -1))) ++half_;
+    // The gentlest climb of block K is 1 / sqrt(2 K^2) (the move (K, K, 1)),
+    // its finest turn that between (K, K, K - 1) and the next direction in.
+    while (half_ < 4 && (too_gentle(limits, 1) || too_gentle(limits, -1) || too_fine(limits))) ++half_;
+    turns_fit_ = !too_fine(limits);
     count_ = 0;
     climbs_ = false;
     descends_ = false;
@@ -152,7 +163,7 @@ class FlyableLattice {
           p.d[0] = static_cast<std::int8_t>(dx);
           p.d[1] = static_cast<std::int8_t>(dy);
           p.d[2] = static_cast<std::int8_t>(dz);
-          p.length = std::sqrt(static_cast<float>(dx * dx + dy * dy + dz * dz));
+          p.length2 = static_cast<std::uint8_t>(dx * dx + dy * dy + dz * dz);
           climbs_ = climbs_ || dz > 0;
           descends_ = descends_ || dz < 0;
         }
@@ -161,13 +172,15 @@ class FlyableLattice {
   int size() const { return count_; }
   int half() const { return half_; }
   const FlyablePrimitive& operator[](int i) const { return primitives_[i]; }
+  float length(int i) const { return root_[primitives_[i].length2]; }
   Vec3 direction(int i) const {
     return Vec3(static_cast<float>(primitives_[i].d[0]), static_cast<float>(primitives_[i].d[1]),
                 static_cast<float>(primitives_[i].d[2]));
   }
-  // The lattice can join start and goal heights at all: an exhausted search is a proof.
+  // The lattice can join start and goal heights and turn within the limit
+  // at all: then an exhausted search is a proof.
   bool decides(const Cell& start, const Cell& goal) const {
-    return (goal.z <= start.z || climbs_) && (goal.z >= start.z || descends_);
+    return turns_fit_ && (goal.z <= start.z || climbs_) && (goal.z >= start.z || descends_);
   }
 
  private:
@@ -188,11 +201,22 @@ class FlyableLattice {
     return limits.segment_excess(Vec3::Zero(), gentlest) != 0.0F;
   }
 
-  FlyablePrimitive primitives_[kMaxPrimitives]{};
+  // Even the block's finest turn (15.79, 5.77, 2.70 degrees for K = 2, 3, 4)
+  // breaks the turn limit: the lattice could fly straight lines only.
+  bool too_fine(const FlightLimits& limits) const {
+    const float k = static_cast<float>(half_);
+    const Vec3 u(k, k, k - 1.0F);
+    const Vec3 v = half_ == 2 ? Vec3(1.0F, 1.0F, 1.0F) : Vec3(k - 1.0F, k - 1.0F, k - 2.0F);
+    return limits.turn_excess(u, v) != 0.0F;
+  }
+
+  FlyablePrimitive* primitives_ = nullptr;
+  float root_[49] = {};  // sqrt(0..48), correctly rounded on every target (IEEE sqrt)
   int count_ = 0;
-  int half_ = 2;
+  int half_ = 0;  // build() sets it
   bool climbs_ = false;
   bool descends_ = false;
+  bool turns_fit_ = false;
 };
 
 template <class Grid>
@@ -212,7 +236,7 @@ class FlyableSearch {
     grid_ = &grid;
     store_ = &store;
     limits_ = limits;
-    lattice_.build(limits);
+    lattice_.build(limits, store.primitives);
     start_ = start;
     goal_ = goal;
     extent_ = grid.extent();
@@ -271,7 +295,7 @@ class FlyableSearch {
           next.z >= extent_.z)
         continue;
       if (heading != kNoHeading && j != heading && limits_.turn_excess(in, lattice_.direction(j)) != 0.0F) continue;
-      const float cost = g + p.length + (heading != kNoHeading && j != heading ? kTurnCost : 0.0F);
+      const float cost = g + lattice_.length(j) + (heading != kNoHeading && j != heading ? kTurnCost : 0.0F);
       const std::uint32_t key = index_of(next);
       if (store_->to_goal[key] == kUnreached) continue;  // the goal is out of reach from there
       const std::uint32_t existing = find(key, static_cast<std::uint16_t>(j));
@@ -352,7 +376,8 @@ class FlyableSearch {
   static constexpr int kShortcutWindow = 32;
 
   // The route's points, read through the parent links (goal to start) a
-  // window at a time: cover(i) holds points i .. i + kShortcutWindow + 1.
+  // window at a time: cover(i) holds points i .. i + kShortcutWindow + 1, as
+  // cell numbers (4 bytes each: 384 bytes of stack).
   class PointWindow {
    public:
     PointWindow(const FlyableSearch& s, int count) : s_(s), count_(count) {}
@@ -361,18 +386,18 @@ class FlyableSearch {
       first_ = i;
       std::uint32_t n = s_.found_;
       for (int k = count_ - 1; k >= i; --k) {
-        if (k < i + kSize) cells_[k - i] = s_.cell_of(s_.store_->nodes[n].cell);
+        if (k < i + kSize) cells_[k - i] = s_.store_->nodes[n].cell;
         n = s_.store_->nodes[n].parent;
       }
     }
-    Cell at(int i) const { return cells_[i - first_]; }
+    Cell at(int i) const { return s_.cell_of(cells_[i - first_]); }
 
    private:
-    static constexpr int kSize = 4 * kShortcutWindow;
+    static constexpr int kSize = 3 * kShortcutWindow;
     const FlyableSearch& s_;
     int count_;
     int first_ = -kSize - 1;
-    Cell cells_[kSize]{};
+    std::uint32_t cells_[kSize]{};
   };
 
   static constexpr std::uint16_t kUnreached = 0xFFFFU;
@@ -445,7 +470,7 @@ class FlyableSearch {
       const Cell before{c.x - p.d[0], c.y - p.d[1], c.z - p.d[2]};
       if (!inside(before)) continue;
       const std::uint32_t bi = index_of(before);
-      const std::uint32_t sum = here + sixteenths(p.length);
+      const std::uint32_t sum = here + sixteenths(lattice_.length(j));
       const std::uint16_t cost = static_cast<std::uint16_t>(sum < kSaturated ? sum : kSaturated);
       const std::uint16_t old = st.to_goal[bi];
       if (!(cost < old)) continue;
@@ -581,7 +606,7 @@ class FlyableSearch {
   std::uint32_t bucket_words_ = 0;
   std::uint32_t bucket_count_[kFlyableBuckets] = {};
   std::uint32_t expanded_ = 0;
-  std::uint32_t found_ = kNoNode;
+  std::uint32_t found_ = 0;  // meaningful once found(); zero bits, so a static planner stays in .bss
   State state_ = State::kIdle;
 };
 

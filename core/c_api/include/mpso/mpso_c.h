@@ -55,7 +55,7 @@ extern "C" {
 #endif
 #define MPSO_C_MAX_PATH_POINTS (MPSO_C_MAX_WAYPOINTS + 2)
 #ifndef MPSO_C_FLYABLE_NODES
-#define MPSO_C_FLYABLE_NODES 0 /* states of the flight-limit lattice search (32 bytes each), 0 = no lattice */
+#define MPSO_C_FLYABLE_NODES 0 /* lattice states (32 bytes each), 0 = no lattice; the CMake build: 4096 on the host, 0 on targets */
 #endif
 #ifndef MPSO_C_INSTANCES
 #define MPSO_C_INSTANCES 2
