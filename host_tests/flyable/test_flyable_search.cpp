@@ -259,3 +259,38 @@ TEST_CASE("flyable search: limits gentler than the lattice can climb, and a stor
   CHECK_FALSE(search.found());
   CHECK_FALSE(search.exhausted());
 }
+
+namespace {
+// The same world seen through blocked() alone: the search then walks every
+// move (segment.hpp) instead of reading its precomputed swept cells.
+struct CellsOnly {
+  const Grid* grid;
+  mpso::Cell extent() const { return grid->extent(); }
+  bool blocked(int x, int y, int z) const { return grid->blocked(x, y, z); }
+};
+}  // namespace
+
+TEST_CASE("flyable search: the swept cells of every move give the exact segment rule's answers") {
+  mpso::Xorshift32 rng(4242U);
+  static Scratch other;
+  for (int trial = 0; trial < 40; ++trial) {
+    CAPTURE(trial);
+    const Limits l = kLimitSets[trial % 6];
+    const World w = random_world(rng, 10 + trial % 10, trial % 3 == 2);
+    const mpso::FlightLimits limits(l.climb, l.descent, l.turn);
+    mpso::FlyableSearch<Grid> swept;
+    swept.begin(g_grid, w.start, w.goal, limits, *g_fly.get());
+    while (swept.step()) {
+    }
+    const CellsOnly view{&g_grid};
+    mpso::FlyableSearch<CellsOnly> walked;
+    walked.begin(view, w.start, w.goal, limits, *other.get());
+    while (walked.step()) {
+    }
+    // Same moves allowed everywhere: the same pass, the same expansions, the same answer.
+    CHECK(swept.relaxed() == walked.relaxed());
+    CHECK(swept.expanded() == walked.expanded());
+    CHECK(swept.found() == walked.found());
+    CHECK(swept.nodes_used() == walked.nodes_used());
+  }
+}

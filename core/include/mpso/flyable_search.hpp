@@ -82,14 +82,22 @@ struct FlyableNode {
 // them 0 again when the next one begins).
 struct FlyablePrimitive {
   std::int8_t d[3];
-  std::uint8_t length2;  // dx^2 + dy^2 + dz^2
+  std::uint8_t length2;     // dx^2 + dy^2 + dz^2
+  std::uint16_t first;      // its swept cells in FlyableStore::swept, when count != kNoSweep
+  std::uint16_t count;
 };
+constexpr std::uint16_t kNoSweep = 0xFFFFU;  // the pool was full: the move is walked (segment.hpp)
 
 // Primitive vectors of [-4, 4]^3: the most a lattice can have.
 constexpr int kMaxFlyablePrimitives = 578;
 
+// Cells a move's segment touches, as offsets of the grid's bit index: the
+// 5x5x5 block's 98 moves need 1,032, the 9x9x9 block's 578 about 12,000.
+constexpr std::uint32_t kFlyableSweptCells = 4096U;
+
 struct FlyableStore {
   FlyablePrimitive* primitives;  // kMaxFlyablePrimitives entries
+  std::int32_t* swept;           // kFlyableSweptCells entries
   FlyableNode* nodes;
   std::uint32_t* slots;  // node number + 1, 0 = empty
   std::uint32_t* heap;   // node numbers, a binary heap on (f, -g, number)
@@ -124,6 +132,7 @@ struct FlyableScratch {
   static constexpr std::uint32_t kNodes = N;
   static constexpr std::uint32_t kSlots = flyable_detail::slots_for(N);
   FlyablePrimitive primitives[kMaxFlyablePrimitives]{};
+  std::int32_t swept[kFlyableSweptCells]{};
   FlyableNode nodes[N]{};
   std::uint32_t slots[kSlots]{};
   std::uint32_t heap[N]{};
@@ -132,7 +141,7 @@ struct FlyableScratch {
   FlyableStore store{};
   FlyableStore* get() {
     if (store.nodes == nullptr)
-      store = FlyableStore{primitives, nodes, slots, heap, N, kSlots - 1U, 0U, to_goal, buckets, Cells};
+      store = FlyableStore{primitives, swept, nodes, slots, heap, N, kSlots - 1U, 0U, to_goal, buckets, Cells};
     return &store;
   }
 };
@@ -237,6 +246,7 @@ class FlyableSearch {
     store_ = &store;
     limits_ = limits;
     lattice_.build(limits, store.primitives);
+    sweep_moves();
     start_ = start;
     goal_ = goal;
     extent_ = grid.extent();
@@ -302,13 +312,13 @@ class FlyableSearch {
       if (existing != kNoNode) {
         FlyableNode& e = store_->nodes[existing];
         if (e.heap == kNoNode || !(cost < e.g)) continue;  // closed, or no better
-        if (!free_move(c, next)) continue;
+        if (!free_move(c, next, j)) continue;
         e.g = cost;
         e.parent = current;
         sift_up(e.heap);
         continue;
       }
-      if (!free_move(c, next)) continue;
+      if (!free_move(c, next, j)) continue;
       if (store_->used == store_->capacity) {
         state_ = State::kOverCapacity;
         return false;
@@ -474,7 +484,7 @@ class FlyableSearch {
       const std::uint16_t cost = static_cast<std::uint16_t>(sum < kSaturated ? sum : kSaturated);
       const std::uint16_t old = st.to_goal[bi];
       if (!(cost < old)) continue;
-      if (!free_move(before, c)) continue;
+      if (!free_move(before, c, j)) continue;
       if (old != kUnreached) bucket_remove(bi, old / 16U);
       st.to_goal[bi] = cost;
       bucket_add(bi, cost / 16U);
@@ -487,9 +497,72 @@ class FlyableSearch {
   static LatticePoint lattice_point(const Cell& c) {
     return LatticePoint{c.x * kLatticeScale, c.y * kLatticeScale, c.z * kLatticeScale};
   }
-  bool free_move(const Cell& a, const Cell& b) const {
+  // The move from a to b along primitive j: its swept cells read from the
+  // grid's bit plane, or (a grid without one, a move the pool had no room
+  // for) the exact walk, which gives the same answer.
+  bool free_move(const Cell& a, const Cell& b, int j) const {
+    if constexpr (detail::HasPlane<Grid>::value) {
+      const FlyablePrimitive& p = lattice_[j];
+      if (p.count != kNoSweep) {
+        const auto& plane = grid_->plane();
+        const std::int64_t base = static_cast<std::int64_t>(Grid::Plane::bit_index(a.x, a.y, a.z));
+        for (std::uint32_t i = p.first; i < static_cast<std::uint32_t>(p.first) + p.count; ++i)
+          if (plane.get(static_cast<std::size_t>(base + store_->swept[i]))) return false;
+        return true;
+      }
+    }
     return count_blocked_cells(*grid_, lattice_point(a), lattice_point(b), 1U) == 0U;
   }
+
+  // A grid of one occupied cell: the probe that finds the cells a move touches.
+  struct OneCell {
+    Cell size;
+    Cell occupied;
+    Cell extent() const { return size; }
+    bool blocked(int x, int y, int z) const { return x == occupied.x && y == occupied.y && z == occupied.z; }
+  };
+
+  // For every primitive, the cells its segment touches by the exact rule (a
+  // walk with one occupied cell per candidate of its box), as bit offsets of
+  // the grid's plane: (2 |dx| + 3)(2 |dy| + 3)(2 |dz| + 3) walks each, once
+  // per search. Offsets past the pool's room leave that move to the walk.
+  void sweep_moves() {
+    if constexpr (detail::HasPlane<Grid>::value) {
+      using Plane = typename Grid::Plane;
+      const int k = lattice_.half();
+      const int mid = k + 1;
+      OneCell probe{Cell{2 * k + 3, 2 * k + 3, 2 * k + 3}, Cell{0, 0, 0}};
+      const LatticePoint from{mid * kLatticeScale, mid * kLatticeScale, mid * kLatticeScale};
+      std::uint32_t used = 0;
+      for (int j = 0; j < lattice_.size(); ++j) {
+        FlyablePrimitive& p = store_->primitives[j];
+        const LatticePoint to{(mid + p.d[0]) * kLatticeScale, (mid + p.d[1]) * kLatticeScale,
+                              (mid + p.d[2]) * kLatticeScale};
+        p.first = static_cast<std::uint16_t>(used);
+        p.count = 0;
+        bool fits = true;
+        for (int dz = lower(p.d[2]); fits && dz <= upper(p.d[2]); ++dz)
+          for (int dy = lower(p.d[1]); fits && dy <= upper(p.d[1]); ++dy)
+            for (int dx = lower(p.d[0]); fits && dx <= upper(p.d[0]); ++dx) {
+              probe.occupied = Cell{mid + dx, mid + dy, mid + dz};
+              if (count_blocked_cells(probe, from, to, 1U) == 0U) continue;
+              if (used == kFlyableSweptCells) {
+                fits = false;
+                break;
+              }
+              store_->swept[used++] = dx + dy * static_cast<std::int32_t>(Plane::kRowBits) +
+                                      dz * static_cast<std::int32_t>(Plane::kPlaneBits);
+              ++p.count;
+            }
+        if (!fits) {
+          used = p.first;
+          p.count = kNoSweep;
+        }
+      }
+    }
+  }
+  static int lower(int d) { return (d < 0 ? d : 0) - 1; }
+  static int upper(int d) { return (d > 0 ? d : 0) + 1; }
 
   std::uint32_t index_of(const Cell& c) const {
     return static_cast<std::uint32_t>(c.x) +

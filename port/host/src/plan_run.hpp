@@ -98,18 +98,20 @@ inline mpso::FlyableStore* flyable_store() {
     constexpr std::uint32_t bucket_words = mpso::kFlyableBuckets * mpso::flyable_bucket_words(kFlyableCells);
     // NOLINTBEGIN(cppcoreguidelines-no-malloc): calloc's untouched pages cost nothing
     void* primitives = std::calloc(mpso::kMaxFlyablePrimitives, sizeof(mpso::FlyablePrimitive));
+    void* swept = std::calloc(mpso::kFlyableSweptCells, sizeof(std::int32_t));
     void* nodes = std::calloc(kFlyableNodes, sizeof(mpso::FlyableNode));
     void* slot = std::calloc(slots, sizeof(std::uint32_t));
     void* heap = std::calloc(kFlyableNodes, sizeof(std::uint32_t));
     void* to_goal = std::calloc(kFlyableCells, sizeof(std::uint16_t));
     void* buckets = std::calloc(bucket_words, sizeof(std::uint32_t));
-    if (primitives == nullptr || nodes == nullptr || slot == nullptr || heap == nullptr || to_goal == nullptr ||
-        buckets == nullptr) {
-      for (void* p : {primitives, nodes, slot, heap, to_goal, buckets}) std::free(p);
+    if (primitives == nullptr || swept == nullptr || nodes == nullptr || slot == nullptr || heap == nullptr ||
+        to_goal == nullptr || buckets == nullptr) {
+      for (void* p : {primitives, swept, nodes, slot, heap, to_goal, buckets}) std::free(p);
       return nullptr;
     }
     // NOLINTEND(cppcoreguidelines-no-malloc)
     store = mpso::FlyableStore{static_cast<mpso::FlyablePrimitive*>(primitives),
+                               static_cast<std::int32_t*>(swept),
                                static_cast<mpso::FlyableNode*>(nodes),
                                static_cast<std::uint32_t*>(slot),
                                static_cast<std::uint32_t*>(heap),
