@@ -22,13 +22,13 @@
 // are exact in float; count_blocked_cells), so a route this search returns is
 // a path the evaluator scores as feasible.
 //
-// The search: A* on the Euclidean distance (admissible: every move is a
-// straight segment), weighted by kWeight so that a route is found after far
-// fewer expansions than an optimal one needs (the swarm and the refinement
-// shorten it afterwards), with a small cost per heading change (fewer turning
-// points for the same length). Ties are broken by the larger g, then by the
-// node's number, so the order of expansion, and the route, are the same bits
-// on every target. Exhausting the open list without reaching the goal
+// The search: A* on the cost to the goal without the turn limit (below),
+// weighted by kWeight = 1.1 so that a route is found after far fewer
+// expansions than an optimal one needs (on the walls regression world 240
+// instead of 242,000), at most 10 % longer than the lattice optimum; the
+// swarm and the refinement shorten it afterwards. Ties are broken by the
+// larger g, then by the node's number, so the order of expansion, and the
+// route, are the same bits on every target. Exhausting the open list without reaching the goal
 // expands every state reachable from the start: then no path along the
 // lattice within the limits exists (exhausted()).
 //
@@ -85,6 +85,10 @@ struct FlyablePrimitive {
   std::uint8_t length2;     // dx^2 + dy^2 + dz^2
   std::uint16_t first;      // its swept cells in FlyableStore::swept, when count != kNoSweep
   std::uint16_t count;
+  std::uint16_t cost16;     // its length in 1/16 cells, rounded down (the turn-free pass)
+  std::uint16_t unused;
+  std::int32_t cell_step;   // what it adds to a cell's number (x + X (y + Y z)) in this search's extent
+  std::int32_t bit_step;    // what it adds to a cell's bit in the grid's plane
 };
 constexpr std::uint16_t kNoSweep = 0xFFFFU;  // the pool was full: the move is walked (segment.hpp)
 
@@ -234,7 +238,6 @@ class FlyableSearch {
   static constexpr std::uint32_t kNoNode = 0xFFFFFFFFU;
   static constexpr std::uint16_t kNoHeading = 0xFFFFU;
   static constexpr float kWeight = 1.1F;       // on the distance to the goal: see the file comment
-  static constexpr float kTurnCost = 0.0F;     // per heading change, in cells
 
   enum class State : std::uint8_t { kIdle, kToGoal, kSearching, kFound, kExhausted, kOverCapacity };
 
@@ -245,11 +248,11 @@ class FlyableSearch {
     grid_ = &grid;
     store_ = &store;
     limits_ = limits;
+    extent_ = grid.extent();
     lattice_.build(limits, store.primitives);
     sweep_moves();
     start_ = start;
     goal_ = goal;
-    extent_ = grid.extent();
     clear_slots();
     heap_size_ = 0;
     expanded_ = 0;
@@ -266,7 +269,8 @@ class FlyableSearch {
     for (std::uint32_t i = 0; i < cells; ++i) store.to_goal[i] = kUnreached;
     bucket_words_ = flyable_bucket_words(cells);
     for (std::uint32_t i = 0; i < kFlyableBuckets * bucket_words_; ++i) store.buckets[i] = 0U;
-    for (std::uint32_t& c : bucket_count_) c = 0U;
+    for (int i = 0; i < kFlyableBuckets; ++i) bucket_count_[i] = 0U;
+    pending_ = 0;
     bucket_ = 0;
     scan_word_ = 0;
     store.to_goal[index_of(goal)] = 0U;
@@ -295,6 +299,7 @@ class FlyableSearch {
       return false;
     }
     const Cell c = cell_of(node.cell);
+    const std::int64_t c_bit = plane_bit(c);
     const std::uint16_t heading = node.heading;
     const float g = node.g;
     const Vec3 in = heading == kNoHeading ? Vec3::Zero() : lattice_.direction(heading);
@@ -305,20 +310,20 @@ class FlyableSearch {
           next.z >= extent_.z)
         continue;
       if (heading != kNoHeading && j != heading && limits_.turn_excess(in, lattice_.direction(j)) != 0.0F) continue;
-      const float cost = g + lattice_.length(j) + (heading != kNoHeading && j != heading ? kTurnCost : 0.0F);
-      const std::uint32_t key = index_of(next);
+      const float cost = g + lattice_.length(j);
+      const std::uint32_t key = static_cast<std::uint32_t>(static_cast<std::int64_t>(node.cell) + p.cell_step);
       if (store_->to_goal[key] == kUnreached) continue;  // the goal is out of reach from there
       const std::uint32_t existing = find(key, static_cast<std::uint16_t>(j));
       if (existing != kNoNode) {
         FlyableNode& e = store_->nodes[existing];
         if (e.heap == kNoNode || !(cost < e.g)) continue;  // closed, or no better
-        if (!free_move(c, next, j)) continue;
+        if (!free_move(c_bit, c, next, j)) continue;
         e.g = cost;
         e.parent = current;
         sift_up(e.heap);
         continue;
       }
-      if (!free_move(c, next, j)) continue;
+      if (!free_move(c_bit, c, next, j)) continue;
       if (store_->used == store_->capacity) {
         state_ = State::kOverCapacity;
         return false;
@@ -427,10 +432,12 @@ class FlyableSearch {
   void bucket_add(std::uint32_t cell, std::uint32_t b) {
     plane(b)[cell / 32U] |= 1U << (cell % 32U);
     ++bucket_count_[b % kFlyableBuckets];
+    ++pending_;
   }
   void bucket_remove(std::uint32_t cell, std::uint32_t b) {
     plane(b)[cell / 32U] &= ~(1U << (cell % 32U));
     --bucket_count_[b % kFlyableBuckets];
+    --pending_;
   }
 
   // One cell of the turn-free pass: Dial's algorithm from the goal,
@@ -444,9 +451,7 @@ class FlyableSearch {
     FlyableStore& st = *store_;
     std::uint32_t ci = kNoNode;
     while (ci == kNoNode) {
-      std::uint32_t pending = 0U;
-      for (std::uint32_t c : bucket_count_) pending += c;
-      if (pending == 0U) {
+      if (pending_ == 0U) {
         if (st.to_goal[index_of(start_)] == kUnreached) {
           state_ = State::kExhausted;
           return;
@@ -474,17 +479,18 @@ class FlyableSearch {
     }
     ++relaxed_;
     const Cell c = cell_of(ci);
+    const std::int64_t c_bit = plane_bit(c);
     const std::uint32_t here = st.to_goal[ci];
     for (int j = 0; j < lattice_.size(); ++j) {
       const FlyablePrimitive& p = lattice_[j];
-      const Cell before{c.x - p.d[0], c.y - p.d[1], c.z - p.d[2]};
-      if (!inside(before)) continue;
-      const std::uint32_t bi = index_of(before);
-      const std::uint32_t sum = here + sixteenths(lattice_.length(j));
+      const Cell prior{c.x - p.d[0], c.y - p.d[1], c.z - p.d[2]};
+      if (!inside(prior)) continue;
+      const std::uint32_t bi = static_cast<std::uint32_t>(static_cast<std::int64_t>(ci) - p.cell_step);
+      const std::uint32_t sum = here + p.cost16;
       const std::uint16_t cost = static_cast<std::uint16_t>(sum < kSaturated ? sum : kSaturated);
       const std::uint16_t old = st.to_goal[bi];
       if (!(cost < old)) continue;
-      if (!free_move(before, c, j)) continue;
+      if (!free_move(c_bit - p.bit_step, prior, c, j)) continue;
       if (old != kUnreached) bucket_remove(bi, old / 16U);
       st.to_goal[bi] = cost;
       bucket_add(bi, cost / 16U);
@@ -500,18 +506,27 @@ class FlyableSearch {
   // The move from a to b along primitive j: its swept cells read from the
   // grid's bit plane, or (a grid without one, a move the pool had no room
   // for) the exact walk, which gives the same answer.
-  bool free_move(const Cell& a, const Cell& b, int j) const {
+  // `a_bit`: plane_bit(a).
+  bool free_move(std::int64_t a_bit, const Cell& a, const Cell& b, int j) const {
     if constexpr (detail::HasPlane<Grid>::value) {
       const FlyablePrimitive& p = lattice_[j];
       if (p.count != kNoSweep) {
-        const auto& plane = grid_->plane();
-        const std::int64_t base = static_cast<std::int64_t>(Grid::Plane::bit_index(a.x, a.y, a.z));
+        const auto& bits = grid_->plane();
         for (std::uint32_t i = p.first; i < static_cast<std::uint32_t>(p.first) + p.count; ++i)
-          if (plane.get(static_cast<std::size_t>(base + store_->swept[i]))) return false;
+          if (bits.get(static_cast<std::size_t>(a_bit + store_->swept[i]))) return false;
         return true;
       }
     }
     return count_blocked_cells(*grid_, lattice_point(a), lattice_point(b), 1U) == 0U;
+  }
+  // A cell's bit in the grid's plane (0 for a grid without one: unused then).
+  static std::int64_t plane_bit(const Cell& c) {
+    if constexpr (detail::HasPlane<Grid>::value) {
+      return static_cast<std::int64_t>(Grid::Plane::bit_index(c.x, c.y, c.z));
+    } else {
+      static_cast<void>(c);
+      return 0;
+    }
   }
 
   // A grid of one occupied cell: the probe that finds the cells a move touches.
@@ -527,6 +542,13 @@ class FlyableSearch {
   // the grid's plane: (2 |dx| + 3)(2 |dy| + 3)(2 |dz| + 3) walks each, once
   // per search. Offsets past the pool's room leave that move to the walk.
   void sweep_moves() {
+    for (int j = 0; j < lattice_.size(); ++j) {
+      FlyablePrimitive& p = store_->primitives[j];
+      p.cost16 = sixteenths(lattice_.length(j));
+      p.cell_step = p.d[0] + extent_.x * (p.d[1] + extent_.y * p.d[2]);
+      p.bit_step = 0;
+      p.count = kNoSweep;
+    }
     if constexpr (detail::HasPlane<Grid>::value) {
       using Plane = typename Grid::Plane;
       const int k = lattice_.half();
@@ -536,6 +558,8 @@ class FlyableSearch {
       std::uint32_t used = 0;
       for (int j = 0; j < lattice_.size(); ++j) {
         FlyablePrimitive& p = store_->primitives[j];
+        p.bit_step = p.d[0] + p.d[1] * static_cast<std::int32_t>(Plane::kRowBits) +
+                     p.d[2] * static_cast<std::int32_t>(Plane::kPlaneBits);
         const LatticePoint to{(mid + p.d[0]) * kLatticeScale, (mid + p.d[1]) * kLatticeScale,
                               (mid + p.d[2]) * kLatticeScale};
         p.first = static_cast<std::uint16_t>(used);
@@ -619,7 +643,7 @@ class FlyableSearch {
   }
 
   // --- the open list: a binary heap of node numbers -------------------------
-  bool before(std::uint32_t a, std::uint32_t b) const {
+  bool heap_less(std::uint32_t a, std::uint32_t b) const {
     const FlyableNode& x = store_->nodes[a];
     const FlyableNode& y = store_->nodes[b];
     const float fx = x.g + heuristic(x.cell);
@@ -640,7 +664,7 @@ class FlyableSearch {
     const std::uint32_t n = store_->heap[pos];
     while (pos > 0U) {
       const std::uint32_t up = (pos - 1U) / 2U;
-      if (!before(n, store_->heap[up])) break;
+      if (!heap_less(n, store_->heap[up])) break;
       place(pos, store_->heap[up]);
       pos = up;
     }
@@ -656,8 +680,8 @@ class FlyableSearch {
       const std::uint32_t l = 2U * pos + 1U;
       if (l >= heap_size_) break;
       const std::uint32_t r = l + 1U;
-      const std::uint32_t c = (r < heap_size_ && before(store_->heap[r], store_->heap[l])) ? r : l;
-      if (!before(store_->heap[c], n)) break;
+      const std::uint32_t c = (r < heap_size_ && heap_less(store_->heap[r], store_->heap[l])) ? r : l;
+      if (!heap_less(store_->heap[c], n)) break;
       place(pos, store_->heap[c]);
       pos = c;
     }
@@ -678,6 +702,7 @@ class FlyableSearch {
   std::uint32_t scan_word_ = 0;  // where its scan of that bucket's plane stands
   std::uint32_t bucket_words_ = 0;
   std::uint32_t bucket_count_[kFlyableBuckets] = {};
+  std::uint32_t pending_ = 0;  // open cells in all buckets
   std::uint32_t expanded_ = 0;
   std::uint32_t found_ = 0;  // meaningful once found(); zero bits, so a static planner stays in .bss
   State state_ = State::kIdle;

@@ -9,7 +9,6 @@
 
 #include <chrono>
 #include <cstdint>
-#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -96,7 +95,8 @@ inline mpso::FlyableStore* flyable_store() {
   if (store.nodes == nullptr) {
     constexpr std::uint32_t slots = mpso::flyable_detail::slots_for(kFlyableNodes);
     constexpr std::uint32_t bucket_words = mpso::kFlyableBuckets * mpso::flyable_bucket_words(kFlyableCells);
-    // NOLINTBEGIN(cppcoreguidelines-no-malloc): calloc's untouched pages cost nothing
+    // calloc: its untouched pages cost nothing; the store lives as long as the process.
+    // NOLINTBEGIN(cppcoreguidelines-no-malloc,cppcoreguidelines-owning-memory)
     void* primitives = std::calloc(mpso::kMaxFlyablePrimitives, sizeof(mpso::FlyablePrimitive));
     void* swept = std::calloc(mpso::kFlyableSweptCells, sizeof(std::int32_t));
     void* nodes = std::calloc(kFlyableNodes, sizeof(mpso::FlyableNode));
@@ -109,7 +109,7 @@ inline mpso::FlyableStore* flyable_store() {
       for (void* p : {primitives, swept, nodes, slot, heap, to_goal, buckets}) std::free(p);
       return nullptr;
     }
-    // NOLINTEND(cppcoreguidelines-no-malloc)
+    // NOLINTEND(cppcoreguidelines-no-malloc,cppcoreguidelines-owning-memory)
     store = mpso::FlyableStore{static_cast<mpso::FlyablePrimitive*>(primitives),
                                static_cast<std::int32_t*>(swept),
                                static_cast<mpso::FlyableNode*>(nodes),
@@ -198,11 +198,6 @@ RunOutcome run_on(const RunRequest& req) {
   out.stop = p.stop_reason;
   out.result.evaluations = p.evaluations;
   out.guide_turns = planner.guide_turns();
-  if (std::getenv("MPSO_DEBUG_FLY") != nullptr && planner.flyable_search_ran())
-    std::fprintf(stderr, "fly: state %d relaxed %u expanded %u nodes %u turns %d K %d H %d\n",
-                 static_cast<int>(planner.flyable_search().state()), planner.flyable_search().relaxed(), planner.flyable_search().expanded(),
-                 planner.flyable_search().nodes_used(), planner.flyable_turns(), planner.flyable_search().lattice().half(),
-                 planner.flyable_search().lattice().size());
   out.waypoints = planner.waypoints();
   if (st == mpso::Status::kOk) {
     out.result.length = p.best.length;
