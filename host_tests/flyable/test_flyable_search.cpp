@@ -294,3 +294,44 @@ TEST_CASE("flyable search: the swept cells of every move give the exact segment 
     CHECK(swept.nodes_used() == walked.nodes_used());
   }
 }
+
+TEST_CASE("flyable search: a pass stopped early on a wide map still gives the reference's answers") {
+  // 64 x 64 x 4 cells: an open field and a solid block with a one-cell
+  // corridor that turns by 90 degrees. A goal near the start is found after
+  // a pass that stops at twice the start's cost plus 8 cells, long before
+  // the field's far corners; the goal at the corridor's end is reachable
+  // without the turn limit but not within 75 degrees, and the search (no
+  // cell pruned after an early stop) exhausts every state: a proof still.
+  using Wide = mpso::OccupancyGrid<64, 64, 4>;
+  static Wide grid;
+  static mpso::FlyableScratch<1000000, 64 * 64 * 4> store;
+  REQUIRE(grid.reset(64, 64, 4) == mpso::Status::kOk);
+  std::vector<std::uint8_t> occ(64 * 64 * 4, 0);
+  const auto put = [&](int x, int y, int z, bool on) {
+    grid.set(x, y, z, on);
+    occ[static_cast<std::size_t>(x + 64 * (y + 64 * z))] = on ? 1 : 0;
+  };
+  for (int z = 0; z < 4; ++z)
+    for (int y = 0; y < 64; ++y)
+      for (int x = 44; x < 64; ++x) put(x, y, z, true);
+  for (int x = 44; x <= 54; ++x) put(x, 5, 1, false);
+  for (int y = 5; y <= 15; ++y) put(54, y, 1, false);
+  const mpso::FlightLimits limits(40.0F, 30.0F, 75.0F);
+  const mpso_ref::RefLimits ref_limits{40, 30, 75};
+  struct Case {
+    mpso::Cell start, goal;
+    bool stops_early;
+  };
+  for (const Case& c : {Case{{30, 30, 1}, {38, 34, 2}, true}, Case{{34, 5, 1}, {54, 15, 1}, false}}) {
+    mpso::FlyableSearch<Wide> search;
+    search.begin(grid, c.start, c.goal, limits, *store.get());
+    while (search.step()) {
+    }
+    const mpso_ref::RefResult ref = mpso_ref::flyable_reference(occ, 64, 64, 4, {c.start.x, c.start.y, c.start.z},
+                                                                {c.goal.x, c.goal.y, c.goal.z}, ref_limits, 2);
+    CHECK(search.found() == ref.found);
+    CHECK(search.exhausted() == !ref.found);
+    CHECK(search.decides());
+    if (c.stops_early) CHECK(search.relaxed() < 44U * 64U * 4U * 3U / 4U);  // 5,684 of the field's 11,264
+  }
+}

@@ -78,8 +78,9 @@ struct FlyableNode {
 };
 
 // Views of the caller's arrays: `slots` has slot_mask + 1 entries, a power of
-// two of at least 2 capacity, all 0 before the first search (a search leaves
-// them 0 again when the next one begins).
+// two of at least 2 capacity. A search uses as many of them as its states
+// need (the table doubles at half load, from 4,096), so its cost, page
+// faults on a host included, follows the states it makes, not the store.
 struct FlyablePrimitive {
   std::int8_t d[3];
   std::uint8_t length2;     // dx^2 + dy^2 + dz^2
@@ -241,8 +242,8 @@ class FlyableSearch {
 
   enum class State : std::uint8_t { kIdle, kToGoal, kSearching, kFound, kExhausted, kOverCapacity };
 
-  // Starts a search from `start` to `goal`; the store's slots of the last
-  // search are cleared first (at most its node count of probes).
+  // Starts a search from `start` to `goal` (clears the first 4,096 slots of
+  // the state table and the extent's cells).
   void begin(const Grid& grid, const Cell& start, const Cell& goal, const FlightLimits& limits,
              FlyableStore& store) {
     grid_ = &grid;
@@ -253,7 +254,8 @@ class FlyableSearch {
     sweep_moves();
     start_ = start;
     goal_ = goal;
-    clear_slots();
+    store.used = 0U;
+    reset_table(store.slot_mask + 1U < kFirstTable ? store.slot_mask + 1U : kFirstTable);
     heap_size_ = 0;
     expanded_ = 0;
     relaxed_ = 0;
@@ -273,6 +275,9 @@ class FlyableSearch {
     pending_ = 0;
     bucket_ = 0;
     scan_word_ = 0;
+    stop_bucket_ = kSaturated / 16U;  // until the start is settled
+    pass_complete_ = false;
+    cap16_ = kUnreached;
     store.to_goal[index_of(goal)] = 0U;
     bucket_add(index_of(goal), 0U);
     state_ = State::kToGoal;
@@ -312,7 +317,7 @@ class FlyableSearch {
       if (heading != kNoHeading && j != heading && limits_.turn_excess(in, lattice_.direction(j)) != 0.0F) continue;
       const float cost = g + lattice_.length(j);
       const std::uint32_t key = static_cast<std::uint32_t>(static_cast<std::int64_t>(node.cell) + p.cell_step);
-      if (store_->to_goal[key] == kUnreached) continue;  // the goal is out of reach from there
+      if (pass_complete_ && store_->to_goal[key] == kUnreached) continue;  // the goal is out of reach from there
       const std::uint32_t existing = find(key, static_cast<std::uint16_t>(j));
       if (existing != kNoNode) {
         FlyableNode& e = store_->nodes[existing];
@@ -420,8 +425,11 @@ class FlyableSearch {
 
   // A move's cost in 1/16 cells, rounded down (so sums stay lower bounds).
   static std::uint16_t sixteenths(float length) { return static_cast<std::uint16_t>(length * 16.0F); }
+  // The turn-free cost, capped where the pass stopped early (every cell
+  // cheaper than the cap is settled, every other costs at least the cap).
   float heuristic(std::uint32_t cell) const {
-    return kWeight * (static_cast<float>(store_->to_goal[cell]) * (1.0F / 16.0F));
+    const std::uint32_t v = store_->to_goal[cell];
+    return kWeight * (static_cast<float>(v < cap16_ ? v : cap16_) * (1.0F / 16.0F));
   }
 
   // Bucket b of the turn-free pass holds the open cells whose cost is
@@ -451,11 +459,13 @@ class FlyableSearch {
     FlyableStore& st = *store_;
     std::uint32_t ci = kNoNode;
     while (ci == kNoNode) {
-      if (pending_ == 0U) {
+      if (pending_ == 0U || bucket_ > stop_bucket_) {
         if (st.to_goal[index_of(start_)] == kUnreached) {
           state_ = State::kExhausted;
           return;
         }
+        pass_complete_ = pending_ == 0U;
+        cap16_ = pass_complete_ ? kUnreached : (stop_bucket_ + 1U) * 16U;
         state_ = State::kSearching;
         push(add(index_of(start_), kNoHeading, kNoNode, 0.0F));
         return;
@@ -478,6 +488,13 @@ class FlyableSearch {
       bucket_remove(ci, bucket_);
     }
     ++relaxed_;
+    // Once the start is settled the pass goes on to twice its cost (plus 8
+    // cells), enough for the search's frontier; the rest of a large map is
+    // left (its cells get the cap as their heuristic).
+    if (ci == index_of(start_)) {
+      const std::uint32_t stop = 2U * bucket_ + 8U;
+      stop_bucket_ = stop < kSaturated / 16U ? stop : kSaturated / 16U;
+    }
     const Cell c = cell_of(ci);
     const std::int64_t c_bit = plane_bit(c);
     const std::uint32_t here = st.to_goal[ci];
@@ -601,20 +618,35 @@ class FlyableSearch {
   }
 
   // --- the state table: open addressing on (cell, heading) -----------------
+  // The table holds table_mask_ + 1 slots of the store's, doubled (and
+  // every state re-entered) when half full: each state is entered at most
+  // log2(capacity / 4096) + 1 times, each doubling clears its new table.
   std::uint32_t slot_of(std::uint32_t cell, std::uint16_t heading) const {
     std::uint32_t h = cell * 0x9E3779B1U ^ (static_cast<std::uint32_t>(heading) * 0x85EBCA77U);
     h ^= h >> 15;
-    return h & store_->slot_mask;
+    return h & table_mask_;
   }
   std::uint32_t find(std::uint32_t cell, std::uint16_t heading) const {
-    for (std::uint32_t s = slot_of(cell, heading);; s = (s + 1U) & store_->slot_mask) {
+    for (std::uint32_t s = slot_of(cell, heading);; s = (s + 1U) & table_mask_) {
       const std::uint32_t v = store_->slots[s];
       if (v == 0U) return kNoNode;
       const FlyableNode& n = store_->nodes[v - 1U];
       if (n.cell == cell && n.heading == heading) return v - 1U;
     }
   }
+  void enter(std::uint32_t number) {
+    const FlyableNode& n = store_->nodes[number];
+    std::uint32_t s = slot_of(n.cell, n.heading);
+    while (store_->slots[s] != 0U) s = (s + 1U) & table_mask_;
+    store_->slots[s] = number + 1U;
+  }
+  void reset_table(std::uint32_t slots) {
+    table_mask_ = slots - 1U;
+    for (std::uint32_t i = 0; i < slots; ++i) store_->slots[i] = 0U;
+    for (std::uint32_t i = 0; i < store_->used; ++i) enter(i);
+  }
   std::uint32_t add(std::uint32_t cell, std::uint16_t heading, std::uint32_t parent, float g) {
+    if (2U * (store_->used + 1U) > table_mask_ + 1U && table_mask_ < store_->slot_mask) reset_table(2U * (table_mask_ + 1U));
     const std::uint32_t number = store_->used++;
     FlyableNode& n = store_->nodes[number];
     n.cell = cell;
@@ -623,23 +655,8 @@ class FlyableSearch {
     n.g = g;
     n.heap = kNoNode;
     n.unused = 0U;
-    std::uint32_t s = slot_of(cell, heading);
-    while (store_->slots[s] != 0U) s = (s + 1U) & store_->slot_mask;
-    store_->slots[s] = number + 1U;
+    enter(number);
     return number;
-  }
-  // The last search's slots back to 0: each used node's slot is found by its
-  // probe sequence (the scan skips slots already cleared).
-  void clear_slots() {
-    FlyableStore& st = *store_;
-    for (std::uint32_t i = 0; i < st.used; ++i) {
-      const FlyableNode& n = st.nodes[i];
-      std::uint32_t s = slot_of(n.cell, n.heading);
-      for (std::uint32_t probes = 0; probes <= st.slot_mask && st.slots[s] != i + 1U; ++probes)
-        s = (s + 1U) & st.slot_mask;
-      if (st.slots[s] == i + 1U) st.slots[s] = 0U;
-    }
-    st.used = 0U;
   }
 
   // --- the open list: a binary heap of node numbers -------------------------
@@ -696,9 +713,14 @@ class FlyableSearch {
   Cell start_{0, 0, 0};
   Cell goal_{0, 0, 0};
   Cell extent_{0, 0, 0};
+  static constexpr std::uint32_t kFirstTable = 4096U;
+  std::uint32_t table_mask_ = 0;  // the state table's slots in use, minus 1
   std::uint32_t heap_size_ = 0;
   std::uint32_t relaxed_ = 0;
   std::uint32_t bucket_ = 0;     // the turn-free pass's lowest open bucket
+  std::uint32_t stop_bucket_ = 0;  // the pass ends after this bucket (set when the start is settled)
+  std::uint32_t cap16_ = 0;        // the heuristic's cap, in 1/16 cells
+  bool pass_complete_ = false;     // the pass reached every cell that reaches the goal
   std::uint32_t scan_word_ = 0;  // where its scan of that bucket's plane stands
   std::uint32_t bucket_words_ = 0;
   std::uint32_t bucket_count_[kFlyableBuckets] = {};
