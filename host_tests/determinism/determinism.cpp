@@ -26,9 +26,10 @@ Grid g_grid;
 mpso::ReachScratch<Grid> g_reached;
 Planner g_planner;
 Planner::Scratch g_scratch;  // lent to the "tuned-scratch" cases; static, never on the stack
-// Lent to "tuned-limits": 1536 states (48 KB) and the grid's cells (46 KB),
-// what the 128 KB of the STM32F405 leave for it.
-mpso::FlyableScratch<1536, 25 * 25 * 25> g_fly;
+// Lent to "tuned-limits": 1280 states (40 KB), the grid's cells (46 KB) and
+// the 5x5x5 block's moves (the limits here need no finer one), what the
+// 128 KB of the STM32F405 leave for it.
+mpso::FlyableScratch<1280, 25 * 25 * 25, 98, 1024> g_fly;
 
 struct Fnv {
   std::uint64_t h = 14695981039346656037ULL;

@@ -258,6 +258,15 @@ TEST_CASE("flyable search: limits gentler than the lattice can climb, and a stor
   CHECK(search.over_capacity());
   CHECK_FALSE(search.found());
   CHECK_FALSE(search.exhausted());
+  // A store for the 5x5x5 block's 98 moves (small targets) refuses a lattice
+  // that needs the 7x7x7 block (a 15-degree climb; steep descents: over 98 moves): over capacity.
+  static mpso::FlyableScratch<4096, kEdge * kEdge * kEdge, 98, 1024> small;
+  search.begin(g_grid, mpso::Cell{0, 0, 2}, mpso::Cell{11, 11, 9}, mpso::FlightLimits(15.0F, 80.0F, 0.0F), *small.get());
+  CHECK(search.over_capacity());
+  search.begin(g_grid, mpso::Cell{0, 0, 2}, mpso::Cell{11, 11, 9}, mpso::FlightLimits(40.0F, 30.0F, 75.0F), *small.get());
+  while (search.step()) {
+  }
+  CHECK(search.found());
 }
 
 namespace {

@@ -93,16 +93,20 @@ struct FlyablePrimitive {
 };
 constexpr std::uint16_t kNoSweep = 0xFFFFU;  // the pool was full: the move is walked (segment.hpp)
 
-// Primitive vectors of [-4, 4]^3: the most a lattice can have.
-constexpr int kMaxFlyablePrimitives = 578;
+// Primitive vectors of [-4, 4]^3: the most a lattice can have (the 5x5x5
+// block has 98, the 7x7x7 290).
+constexpr std::uint32_t kMaxFlyablePrimitives = 578U;
 
-// Cells a move's segment touches, as offsets of the grid's bit index: the
-// 5x5x5 block's 98 moves need 1,032, the 9x9x9 block's 578 about 12,000.
+// Cells a move's segment touches, as offsets of the grid's bit index, for
+// all moves of a lattice: the 5x5x5 block's 98 touch 552, 160 moves of the
+// 7x7x7 block 1,264. Moves past the pool are walked instead (same answers).
 constexpr std::uint32_t kFlyableSweptCells = 4096U;
 
 struct FlyableStore {
-  FlyablePrimitive* primitives;  // kMaxFlyablePrimitives entries
-  std::int32_t* swept;           // kFlyableSweptCells entries
+  FlyablePrimitive* primitives;  // primitive_capacity entries
+  std::int32_t* swept;           // swept_capacity entries
+  std::uint32_t primitive_capacity;  // a lattice with more moves (a finer block) is over capacity
+  std::uint32_t swept_capacity;
   FlyableNode* nodes;
   std::uint32_t* slots;  // node number + 1, 0 = empty
   std::uint32_t* heap;   // node numbers, a binary heap on (f, -g, number)
@@ -129,15 +133,19 @@ constexpr std::uint32_t slots_for(std::uint32_t nodes) {
 }
 }  // namespace flyable_detail
 
-// Static storage for N nodes and a grid of Cells cells (constant-initialised:
-// lands in .bss). Not to be copied: the store points into it.
-template <std::uint32_t N, std::uint32_t Cells>
+// Static storage for N states, a grid of Cells cells, lattices of up to
+// Primitives moves (98: the 5x5x5 block only, for small targets) and Swept
+// swept-cell offsets (constant-initialised: lands in .bss). Not to be
+// copied: the store points into it.
+template <std::uint32_t N, std::uint32_t Cells, std::uint32_t Primitives = kMaxFlyablePrimitives,
+          std::uint32_t Swept = kFlyableSweptCells>
 struct FlyableScratch {
   static_assert(N >= 1U && N <= (1U << 28), "FlyableScratch size out of range");
+  static_assert(Primitives >= 1U && Primitives <= kMaxFlyablePrimitives && Swept >= 1U, "FlyableScratch tables");
   static constexpr std::uint32_t kNodes = N;
   static constexpr std::uint32_t kSlots = flyable_detail::slots_for(N);
-  FlyablePrimitive primitives[kMaxFlyablePrimitives]{};
-  std::int32_t swept[kFlyableSweptCells]{};
+  FlyablePrimitive primitives[Primitives]{};
+  std::int32_t swept[Swept]{};
   FlyableNode nodes[N]{};
   std::uint32_t slots[kSlots]{};
   std::uint32_t heap[N]{};
@@ -146,7 +154,8 @@ struct FlyableScratch {
   FlyableStore store{};
   FlyableStore* get() {
     if (store.nodes == nullptr)
-      store = FlyableStore{primitives, swept, nodes, slots, heap, N, kSlots - 1U, 0U, to_goal, buckets, Cells};
+      store = FlyableStore{primitives, swept, Primitives, Swept, nodes, slots, heap, N, kSlots - 1U, 0U,
+                           to_goal, buckets, Cells};
     return &store;
   }
 };
@@ -155,7 +164,9 @@ struct FlyableScratch {
 // the caller's store (a planner without one pays nothing for them).
 class FlyableLattice {
  public:
-  void build(const FlightLimits& limits, FlyablePrimitive* table) {
+  // False when the lattice has more moves than `capacity` (the table then
+  // holds the first `capacity` of them: not a lattice to search).
+  bool build(const FlightLimits& limits, FlyablePrimitive* table, std::uint32_t capacity) {
     primitives_ = table;
     for (int i = 0; i < 49; ++i) root_[i] = std::sqrt(static_cast<float>(i));
     half_ = 2;
@@ -173,6 +184,7 @@ class FlyableLattice {
           if (gcd(gcd(abs_of(dx), abs_of(dy)), abs_of(dz)) != 1) continue;
           const Vec3 d(static_cast<float>(dx), static_cast<float>(dy), static_cast<float>(dz));
           if (limits.segment_excess(Vec3::Zero(), d) != 0.0F) continue;
+          if (static_cast<std::uint32_t>(count_) == capacity) return false;
           FlyablePrimitive& p = primitives_[count_++];
           p.d[0] = static_cast<std::int8_t>(dx);
           p.d[1] = static_cast<std::int8_t>(dy);
@@ -181,6 +193,7 @@ class FlyableLattice {
           climbs_ = climbs_ || dz > 0;
           descends_ = descends_ || dz < 0;
         }
+    return true;
   }
 
   int size() const { return count_; }
@@ -250,8 +263,8 @@ class FlyableSearch {
     store_ = &store;
     limits_ = limits;
     extent_ = grid.extent();
-    lattice_.build(limits, store.primitives);
-    sweep_moves();
+    const bool fits = lattice_.build(limits, store.primitives, store.primitive_capacity);
+    if (fits) sweep_moves();
     start_ = start;
     goal_ = goal;
     store.used = 0U;
@@ -262,7 +275,7 @@ class FlyableSearch {
     found_ = kNoNode;
     const std::uint32_t cells = static_cast<std::uint32_t>(extent_.x) * static_cast<std::uint32_t>(extent_.y) *
                                 static_cast<std::uint32_t>(extent_.z);
-    if (store.capacity < 1U || store.cell_capacity < cells) {
+    if (!fits || store.capacity < 1U || store.cell_capacity < cells) {
       state_ = State::kOverCapacity;
       return;
     }
@@ -587,7 +600,7 @@ class FlyableSearch {
             for (int dx = lower(p.d[0]); fits && dx <= upper(p.d[0]); ++dx) {
               probe.occupied = Cell{mid + dx, mid + dy, mid + dz};
               if (count_blocked_cells(probe, from, to, 1U) == 0U) continue;
-              if (used == kFlyableSweptCells) {
+              if (used == store_->swept_capacity) {
                 fits = false;
                 break;
               }

@@ -112,6 +112,8 @@ inline mpso::FlyableStore* flyable_store() {
     // NOLINTEND(cppcoreguidelines-no-malloc,cppcoreguidelines-owning-memory)
     store = mpso::FlyableStore{static_cast<mpso::FlyablePrimitive*>(primitives),
                                static_cast<std::int32_t*>(swept),
+                               mpso::kMaxFlyablePrimitives,
+                               mpso::kFlyableSweptCells,
                                static_cast<mpso::FlyableNode*>(nodes),
                                static_cast<std::uint32_t*>(slot),
                                static_cast<std::uint32_t*>(heap),
