@@ -3,6 +3,7 @@
 // a returned path within them, kNotFlyable when none is found, bad limits refused.
 #include <doctest/doctest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -234,4 +235,66 @@ TEST_CASE("planner with flight limits: bad limits are refused") {
   const mpso::Params bad[] = {limited(-1.0F, 0.0F, 0.0F), limited(91.0F, 0.0F, 0.0F), limited(0.0F, 90.5F, 0.0F),
                               limited(0.0F, 0.0F, 181.0F), limited(nan, 0.0F, 0.0F), limited(0.0F, 0.0F, nan)};
   for (const mpso::Params& p : bad) CHECK(g_planner.start(g_grid, s, d, p, 1U, &g_scratch) == mpso::Status::kInvalidParameter);
+}
+
+TEST_CASE("turn radius: the core's run test agrees with an independent double tan on random paths") {
+  // Random lattice paths, some corners with exactly collinear midpoints
+  // (not corners), radius against the path's tightest corner away from the
+  // boundary: the excess is 0 exactly when every fillet fits.
+  mpso::Xorshift32 rng(90210U);
+  using Evaluator = mpso::PathEvaluator<Grid, 6>;
+  REQUIRE(g_grid.reset(25, 25, 25) == mpso::Status::kOk);
+  int fits = 0, breaks = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    Evaluator::Waypoints x;
+    mpso::Vec3 pts[8];
+    for (int i = 0; i < 8; ++i) pts[i] = lattice_point(rng, 12.0F) + mpso::Vec3(12.0F, 12.0F, 12.0F);
+    if (trial % 3 == 0) pts[3] = mpso::Vec3(0.5F * (pts[2] + pts[4]));  // collinear: no corner at 3
+    for (int i = 0; i < 6; ++i) x.col(i) = pts[i + 1];
+    std::array<double, 3> dp[8];
+    for (int i = 0; i < 8; ++i) dp[i] = {pts[i].x(), pts[i].y(), pts[i].z()};
+    const double fit = mpso_test::tightest_turn_radius(dp, 8);
+    if (fit <= 0.0) continue;
+    const float radius = static_cast<float>(fit * (trial % 2 == 0 ? 0.98 : 1.02));
+    Evaluator eval;
+    eval.reset(g_grid, pts[0], pts[7], 6);
+    eval.set_limits(mpso::FlightLimits(0.0F, 0.0F, 0.0F, radius));
+    const float e = eval.excess(x);
+    CAPTURE(trial);
+    CAPTURE(fit);
+    if (trial % 2 == 0) {
+      CHECK(e == 0.0F);
+      ++fits;
+    } else {
+      CHECK(e > 0.0F);
+      ++breaks;
+    }
+  }
+  CHECK(fits > 1000);
+  CHECK(breaks > 1000);
+}
+
+TEST_CASE("turn radius: a planned path keeps every fillet; a bad radius is refused") {
+  wall_world();
+  const mpso::Cell s{2, 12, 1}, d{22, 12, 1};
+  mpso::Params p = limited(40.0F, 30.0F, 0.0F);
+  p.min_turn_radius = 3.0F;
+  const mpso::Status st = g_planner.plan(g_grid, s, d, p, 1U, &g_scratch);
+  REQUIRE((st == mpso::Status::kOk || st == mpso::Status::kFlyableUndecided));
+  if (st == mpso::Status::kOk) {
+    std::array<double, 3> pts[Planner::kMaxPathPoints];
+    const int n = g_planner.best_point_count();
+    for (int i = 0; i < n; ++i) {
+      const mpso::Vec3 q = g_planner.best_point(i);
+      pts[i] = {q.x(), q.y(), q.z()};
+    }
+    const double fit = mpso_test::tightest_turn_radius(pts, static_cast<std::size_t>(n));
+    CHECK((fit < 0.0 || fit >= 3.0));
+    CHECK(path_free(g_grid, g_planner));
+  }
+  const float nan = std::nanf("");
+  for (float bad : {-1.0F, nan, 20000.0F}) {
+    p.min_turn_radius = bad;
+    CHECK(g_planner.start(g_grid, s, d, p, 1U, &g_scratch) == mpso::Status::kInvalidParameter);
+  }
 }

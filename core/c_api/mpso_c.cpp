@@ -78,6 +78,7 @@ mpso::Params to_core(const mpso_params& p) {
   q.max_climb_deg = p.max_climb_deg;
   q.max_descent_deg = p.max_descent_deg;
   q.max_turn_deg = p.max_turn_deg;
+  q.min_turn_radius = p.min_turn_radius;
   return q;
 }
 
@@ -105,6 +106,7 @@ void to_c(const mpso::Params& q, mpso_params* p) {
   p->max_climb_deg = q.max_climb_deg;
   p->max_descent_deg = q.max_descent_deg;
   p->max_turn_deg = q.max_turn_deg;
+  p->min_turn_radius = q.min_turn_radius;
 }
 
 // The best path may be read while the search runs and once it found a free path.

@@ -347,6 +347,17 @@ static void test_flight_limits(void) {
   CHECK(mpso_best_point(p, 0, &pt) == shaft_status);
   params.max_turn_deg = 200.0F;
   CHECK(mpso_plan(p, low, high, &params, 1, &pr) == MPSO_INVALID_PARAMETER);
+  params.max_turn_deg = 75.0F;
+  CHECK(params.min_turn_radius == 0.0F); /* the presets have none */
+  params.min_turn_radius = -1.0F;
+  CHECK(mpso_plan(p, low, high, &params, 1, &pr) == MPSO_INVALID_PARAMETER);
+  {
+    const uint32_t nan_bits = 0x7FC00000U; /* a quiet NaN, without <math.h> (bare metal has none) */
+    memcpy(&params.min_turn_radius, &nan_bits, sizeof nan_bits);
+  }
+  CHECK(mpso_plan(p, low, high, &params, 1, &pr) == MPSO_INVALID_PARAMETER);
+  params.min_turn_radius = 20000.0F; /* past the lattice's range */
+  CHECK(mpso_plan(p, low, high, &params, 1, &pr) == MPSO_INVALID_PARAMETER);
 }
 
 int main(void) {

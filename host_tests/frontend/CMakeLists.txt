@@ -317,6 +317,19 @@ foreach(seed 1 2)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/flyable_bar.sh ${PLAN} ${CHECK} $<TARGET_FILE:check_flyable> 40,30,75
             ${seed} ${WORK} ${FLYABLE_WORLDS})
 endforeach()
+# The fixed-wing turn radius (issue 17): paper-env2 with a radius of 3 cells
+# (and in metres with the frame: 6 m at 2 m a cell), the path checked by the
+# validator's own double tan; the options' bad input.
+add_test(NAME frontend_turn_radius_cells
+  COMMAND bash -c "\"$0\" \"$1\" --min-turn-radius 3 --max-climb 40 --json > \"$2\" && \"$3\" \"$1\" \"$2\" --limits 40,0,0 --radius 3"
+          ${PLAN} ${SCEN}/paper-env2.json ${WORK}/radius-cells.json ${CHECK})
+add_test(NAME frontend_turn_radius_metres
+  COMMAND bash -c "\"$0\" \"$1\" --min-turn-radius-m 6 --json > \"$2\" && grep -q '\"min_turn_radius\": 3' \"$2\" && \"$3\" \"$1\" \"$2\" --radius 3"
+          ${PLAN} ${SCEN}/paper-env2-framed.json ${WORK}/radius-metres.json ${CHECK})
+cli_test(turn_radius_negative --expect 2 -- ${PLAN} ${SCEN}/paper-env2.json --min-turn-radius -1)
+cli_test(turn_radius_nan --expect 2 -- ${PLAN} ${SCEN}/paper-env2.json --min-turn-radius nan)
+cli_test(turn_radius_metres_without_frame --expect 2 -- ${PLAN} ${SCEN}/paper-env2.json --min-turn-radius-m 6)
+cli_test(turn_radius_both_units --expect 2 -- ${PLAN} ${SCEN}/paper-env2-framed.json --min-turn-radius 3 --min-turn-radius-m 6)
 # A goal at the top of a one-cell shaft: only a vertical climb reaches it.
 cli_test(not_flyable_shaft --expect 3 --status not_flyable -- ${PLAN} ${DATA}/shaft.json --json --max-climb 40)
 cli_test(path_shaft_without_limits --expect 0 --validate ${CHECK} ${DATA}/shaft.json 1 -- ${PLAN} ${DATA}/shaft.json --json)

@@ -1,9 +1,11 @@
 // validate_result SCENARIO.json RESULT.json [--seed S] [--metres CELL_SIZE OX,OY,OZ]
-//                 [--limits CLIMB,DESCENT,TURN] [--clearance K]
+//                 [--limits CLIMB,DESCENT,TURN] [--radius CELLS] [--clearance K]
 // validate_result MAP.3dmap:SCEN.3dscen:INDEX RESULT.json [--seed S]
 //
 // --limits: every segment's climb/descent and every turn within these
 // degrees (0 = none), by support/flight_check.hpp (double atan2/acos).
+// --radius: every corner fits a fillet of that radius in cells (its
+// tightest_turn_radius, double tan, at least the radius).
 // --clearance: the path judged against the world with every obstacle grown
 // by K cells (Chebyshev) and the K layers along the ground and the grid's
 // faces blocked, as mpso-plan's clearance defines it.
@@ -181,7 +183,7 @@ bool parse_offset(const std::string& text, double out[3]) {
 int main(int argc, char** argv) {
   const char* usage =
       "usage: validate_result SCENARIO.json RESULT.json [--seed S] [--metres CELL_SIZE OX,OY,OZ]\n"
-      "                       [--limits CLIMB,DESCENT,TURN] [--clearance K]\n";
+      "                       [--limits CLIMB,DESCENT,TURN] [--radius CELLS] [--clearance K]\n";
   if (argc < 3) {
     std::fputs(usage, stderr);
     return 2;
@@ -191,11 +193,14 @@ int main(int argc, char** argv) {
   double cell_size = 0.0, offset[3] = {0.0, 0.0, 0.0};
   bool limited = false;
   double limits[3] = {0.0, 0.0, 0.0};
+  double radius = 0.0;  // --radius: the fixed-wing turn radius, cells (0 = none)
   int clearance = 0;
   for (int i = 3; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--seed" && i + 1 < argc) {
       seed_text = argv[++i];
+    } else if (a == "--radius" && i + 1 < argc) {
+      radius = std::atof(argv[++i]);
     } else if (a == "--limits" && i + 1 < argc) {
       limited = true;
       if (!parse_offset(argv[++i], limits)) {
@@ -224,7 +229,7 @@ int main(int argc, char** argv) {
     // validator reads only what it judges, but refuses any other key.
     const std::set<std::string> keys = {"schema", "status",      "length", "waypoints", "iterations",     "evaluations",
                                         "seed",   "stop_reason", "preset", "particles", "waypoint_count", "grid",
-                                        "limits", "timings"};
+                                        "limits", "tightest_turn_radius", "timings"};
     // Present for a scenario with a frame (metres, latitude/longitude).
     const std::set<std::string> optional_keys = {"waypoints_m", "waypoints_geodetic"};
     if (!r.is_object()) fail("result is not an object");
@@ -302,6 +307,13 @@ int main(int argc, char** argv) {
           mpso_test::flight_angles(pts.data(), pts.size()), limits[0], limits[1],
           limits[2]);
       if (!why.empty()) fail("flight limits: " + why);
+    }
+    if (radius > 0.0) {
+      // The core keeps a relative 2^-16 margin: anything at or above the radius passes here.
+      const double fit = mpso_test::tightest_turn_radius(pts.data(), pts.size());
+      if (fit >= 0.0 && fit < radius * (1.0 - 1e-9)) {
+        fail("turn radius: the tightest corner fits " + std::to_string(fit) + " cells, under " + std::to_string(radius));
+      }
     }
     const double sx = w.goal[0] - w.start[0], sy = w.goal[1] - w.start[1], sz = w.goal[2] - w.start[2];
     if (length < std::sqrt(sx * sx + sy * sy + sz * sz) - 1e-9) fail("path shorter than the straight line");

@@ -21,6 +21,17 @@
 // A broken limit also has a size, the excess, so that the search can rank
 // two unflyable paths: per segment (dz - tan(limit) h) / length (at most 1),
 // per turn cos(limit) - cos(turn) (at most 2), summed in path order.
+//
+//  minimum turn radius R (fixed wings): a corner is a waypoint where the
+//  direction changes (exactly collinear waypoints, such as the midpoints the
+//  planner splits segments at, are none); a run is the straight stretch
+//  between two corners (or the start or goal). At a corner of angle theta
+//  the fillet of radius R starts R tan(theta / 2) before it and ends as far
+//  after it; both fillets of a run must fit in its halves, so each
+//  R tan(theta / 2) <= run / 2 (with the same 2^-16 margin), and a reversal
+//  (theta = 180) never fits. tan(theta / 2) = |u x v| / (|u| |v| + u.v),
+//  with IEEE square roots (the same bits everywhere). Its excess per run:
+//  (t - run / 2) / (t + run / 2) for the larger tangent t (at most 1).
 #pragma once
 
 #include <cmath>
@@ -60,7 +71,12 @@ class FlightLimits {
   // Degrees; 0 (or >= 90 for climb and descent, >= 180 for turns) is no limit.
   // Values must be finite and non-negative (Planner::start checks).
   constexpr FlightLimits() = default;
-  constexpr FlightLimits(float max_climb_deg, float max_descent_deg, float max_turn_deg) {
+  constexpr FlightLimits(float max_climb_deg, float max_descent_deg, float max_turn_deg,
+                         float min_turn_radius = 0.0F) {
+    if (min_turn_radius > 0.0F) {
+      radius_on_ = true;
+      radius_ = min_turn_radius;
+    }
     set_slope(max_climb_deg, climb_on_, tan_climb_, tan2_climb_);
     set_slope(max_descent_deg, descent_on_, tan_descent_, tan2_descent_);
     if (max_turn_deg > 0.0F && max_turn_deg < 180.0F) {
@@ -78,8 +94,45 @@ class FlightLimits {
     }
   }
 
-  constexpr bool any() const { return climb_on_ || descent_on_ || turn_on_; }
+  constexpr bool any() const { return climb_on_ || descent_on_ || turn_on_ || radius_on_; }
   constexpr bool turns() const { return turn_on_; }
+  constexpr bool radius() const { return radius_on_; }
+
+  // R tan(theta / 2) of the corner between directions u and v (both not
+  // zero): 0 when they are exactly collinear and point the same way (no
+  // corner), kNoFillet for a reversal. Only with a radius set.
+  float corner_tangent(const Vec3& u, const Vec3& v) const {
+    if (!is_corner(u, v)) return 0.0F;
+    const Vec3 c = cross(u, v);
+    const float nu = std::sqrt(dot(u, u));
+    const float nv = std::sqrt(dot(v, v));
+    const float den = nu * nv + dot(u, v);
+    if (!(den > 0.0F)) return kNoFillet;
+    return radius_ * std::sqrt(dot(c, c)) / den;
+  }
+  // A corner at all: the direction changes.
+  static bool is_corner(const Vec3& u, const Vec3& v) {
+    const Vec3 c = cross(u, v);
+    return !(c.x() == 0.0F && c.y() == 0.0F && c.z() == 0.0F && dot(u, v) > 0.0F);
+  }
+  // Excess of a run of length `run` whose corners need tangents t_in and
+  // t_out (0 at the start or goal); 0 when both fit in its halves.
+  float run_excess(float t_in, float t_out, float run) const {
+    if (!radius_on_) return 0.0F;
+    const float t = (t_in > t_out ? t_in : t_out) * (1.0F + flight_detail::kTighten);
+    const float half = 0.5F * run;
+    if (t <= half) return 0.0F;
+    if (t >= kNoFillet) return 1.0F;
+    const float e = (t - half) / (t + half);
+    return e > kMinExcess ? e : kMinExcess;
+  }
+  static constexpr float kNoFillet = 1.0e30F;
+
+  // Written out in one order (no Eigen reduction: see vec3.hpp).
+  static float dot(const Vec3& a, const Vec3& b) { return a.x() * b.x() + a.y() * b.y() + a.z() * b.z(); }
+  static Vec3 cross(const Vec3& a, const Vec3& b) {
+    return Vec3(a.y() * b.z() - a.z() * b.y(), a.z() * b.x() - a.x() * b.z(), a.x() * b.y() - a.y() * b.x());
+  }
 
   // Excess of segment a->b over the climb or descent limit; 0 when within.
   float segment_excess(const Vec3& a, const Vec3& b) const {
@@ -134,6 +187,8 @@ class FlightLimits {
   float tan2_descent_ = 0.0F;
   float cos_turn_ = 0.0F;  // zero bits while off: a static planner stays in .bss
   float cos2_turn_ = 0.0F;
+  bool radius_on_ = false;
+  float radius_ = 0.0F;
 };
 
 }  // namespace mpso

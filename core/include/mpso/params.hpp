@@ -31,12 +31,17 @@ struct Params {
   float max_climb_deg;              // climb of a segment, atan2(dz, horizontal length), 0..90
   float max_descent_deg;            // descent of a segment, atan2(-dz, horizontal length), 0..90
   float max_turn_deg;               // angle between consecutive segment directions, 0..180
+  // Fixed-wing turns, cells; 0 = none: at every corner of turn angle theta,
+  // R tan(theta / 2) fits within half of each straight run beside it (a
+  // fillet of radius R fits, and two fillets never overlap), 0..16384.
+  float min_turn_radius;
 };
 
 // Limits enforced by Planner::start; they keep every loop's bound small and visible.
 constexpr float kMaxCoefficient = 8.0F;    // inertia, c1, c2 in [0, 8]
 constexpr float kMaxSpeedLimit = 8192.0F;  // cells per iteration
 constexpr std::uint8_t kMaxRepairRadius = 16;
+constexpr float kMaxTurnRadius = 16384.0F;  // cells, the lattice's coordinate range
 
 // The paper as printed: 10 particles, w = 0.02, c1 = c2 = 2, adaptive inertia,
 // repair, error factor. The paper does not give the waypoint count, the
@@ -67,6 +72,7 @@ constexpr Params paper_preset() {
       0.0F,    // max_climb_deg: no limit
       0.0F,    // max_descent_deg: no limit
       0.0F,    // max_turn_deg: no limit
+    0.0F,    // min_turn_radius: no limit
   };
 }
 

@@ -62,22 +62,40 @@ class PathEvaluator {
   // The flight-limit excess of S, x, D (flight_limits.hpp), with column
   // `moved` read as `p` when moved >= 0 (a refinement trial); 0 without
   // limits. Summed in path order; O(n), no grid access.
+  // With a turn radius, each straight run (between corners) is judged when
+  // it ends: at the next corner, or at the goal.
   float excess(const Waypoints& x, int moved = -1, const Vec3& p = Vec3::Zero()) const {
     if (!limits_.any()) return 0.0F;
     float total = 0.0F;
     Vec3 prev = start_;
     const Vec3 end = goal_;
     Vec3 heading = Vec3::Zero();  // the last segment of non-zero length
+    bool have_heading = false;
+    float run = 0.0F;   // the current straight run's length
+    float t_in = 0.0F;  // the tangent of the corner it started at
     for (int i = 0; i <= n_; ++i) {
       const Vec3 next = i == n_ ? end : (i == moved ? p : Vec3(x.col(i)));
       const Vec3 d = next - prev;
       if (d.x() != 0.0F || d.y() != 0.0F || d.z() != 0.0F) {
         total = total + limits_.segment_excess(prev, next);
         total = total + limits_.turn_excess(heading, d);
+        if (limits_.radius()) {
+          const float length = segment_length(prev, next);
+          if (have_heading && FlightLimits::is_corner(heading, d)) {
+            const float t = limits_.corner_tangent(heading, d);
+            total = total + limits_.run_excess(t_in, t, run);
+            t_in = t;
+            run = length;
+          } else {
+            run = run + length;
+          }
+        }
         heading = d;
+        have_heading = true;
       }
       prev = next;
     }
+    if (limits_.radius()) total = total + limits_.run_excess(t_in, 0.0F, run);
     return total;
   }
 

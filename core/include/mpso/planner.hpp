@@ -107,7 +107,7 @@ class Planner {
     start_cell_ = start_cell;
     goal_cell_ = goal_cell;
     eval_.reset(grid, cell_centre(start_cell), cell_centre(goal_cell), params.waypoints);
-    eval_.set_limits(FlightLimits(params.max_climb_deg, params.max_descent_deg, params.max_turn_deg));
+    eval_.set_limits(FlightLimits(params.max_climb_deg, params.max_descent_deg, params.max_turn_deg, params.min_turn_radius));
     refiner_.reset();
     const Vec3 origin = eval_.start();
     const Vec3 target = eval_.goal();
@@ -276,7 +276,7 @@ class Planner {
                     p.max_speed > 0.0F && p.max_speed <= kMaxSpeedLimit && p.max_iterations >= 1 &&
                     finite_in(p.error_factor, 0.0F, 1.0F) && p.repair_radius <= kMaxRepairRadius &&
                     finite_in(p.max_climb_deg, 0.0F, 90.0F) && finite_in(p.max_descent_deg, 0.0F, 90.0F) &&
-                    finite_in(p.max_turn_deg, 0.0F, 180.0F) &&
+                    finite_in(p.max_turn_deg, 0.0F, 180.0F) && finite_in(p.min_turn_radius, 0.0F, kMaxTurnRadius) &&
                     (!p.stop_on_error_factor || p.stall_iterations >= 1);
     return ok ? Status::kOk : Status::kInvalidParameter;
   }
@@ -535,7 +535,7 @@ class Planner {
   }
 
   static bool eval_limits_any(const Params& p) {
-    return FlightLimits(p.max_climb_deg, p.max_descent_deg, p.max_turn_deg).any();
+    return FlightLimits(p.max_climb_deg, p.max_descent_deg, p.max_turn_deg, p.min_turn_radius).any();
   }
 
   // Before the swarm, with flight limits and a store: the lattice search.

@@ -52,8 +52,9 @@ constexpr const char* status_message(Status s) {
     case Status::kGridChanged:
       return "grid changed during the search: the search ended and its path is void; start again";
     case Status::kFlyableUndecided:
-      return "no path within the flight limits found, none proven impossible (no or too small lattice scratch, "
-             "or limits gentler than the lattice's gentlest climb)";
+      return "no path within the flight limits found, none proven impossible (no or too small lattice store, limits "
+             "finer than the lattice's gentlest climb or finest turn, or a turn radius, which the lattice does not "
+             "model)";
   }
   return "unknown status";
 }

@@ -99,6 +99,8 @@ const char* const kPlanFooter =
     "that far from what --clearance-from names (default: obstacles, the ground and the grid's faces).\n"
     "--max-climb/--max-descent (0..90) and --max-turn (0..180) are limits in degrees, 0 = none: climb =\n"
     "atan2(dz, horizontal length) of a segment, turn = angle between consecutive segment directions.\n"
+    "--min-turn-radius R (cells) or --min-turn-radius-m M (metres; needs a frame): at every corner of angle t,\n"
+    "R tan(t/2) fits within half of each straight run beside it (a fixed wing's fillet of radius R fits).\n"
     "--qgc-plan and --wpl write the path as a QGroundControl mission (needs a frame with a\n"
     "geodetic_origin); altitudes AMSL (frame 0) or, with --mission-altitude relative, above the start.\n"
     "--json prints one object (\"schema\": \"mpso-result/1\"; port/host/schema/result.schema.json).\n"
@@ -192,6 +194,17 @@ std::string parse_cli(int argc, char** argv, CliOptions& out) {
       ->transform(Real(0.0, 180.0, "degrees"))
       ->capture_default_str()
       ->group(constraints);
+  CLI::Option* radius = app.add_option("--min-turn-radius", out.min_turn_radius,
+                                       "fixed-wing turn radius, cells 0..16384, 0 = none")
+                            ->type_name("R")
+                            ->transform(Real(0.0, 16384.0, "cells"))
+                            ->capture_default_str()
+                            ->group(constraints);
+  CLI::Option* radius_m = app.add_option("--min-turn-radius-m", out.min_turn_radius_m,
+                                         "fixed-wing turn radius in metres (needs a frame)")
+                              ->type_name("M")
+                              ->transform(Real(0.0, 1.0e9, "metres"))
+                              ->group(constraints);
 
   const char* output = "Output";
   app.add_flag("--json", out.json, "print the result as one JSON object (else a summary)")
@@ -226,6 +239,10 @@ std::string parse_cli(int argc, char** argv, CliOptions& out) {
   out.clear_faces = clearance_from.find("faces") != std::string::npos;
   out.mission_relative = altitude == "relative";
   if (clearance_m->count() == 0) out.clearance_m = -1.0;
+  if (radius_m->count() == 0) out.min_turn_radius_m = -1.0;
+  if (radius->count() > 0 && radius_m->count() > 0) {
+    return "--min-turn-radius (cells) and --min-turn-radius-m (metres) exclude each other";
+  }
 
   if (out.map.path.empty()) return "no scenario file given (see --help)";
   if (out.map.scen.empty() != (out.map.index < 0)) return "--scen and --index go together";

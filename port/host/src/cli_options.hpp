@@ -47,6 +47,10 @@ struct CliOptions {
   double max_climb = 0.0;
   double max_descent = 0.0;
   double max_turn = 0.0;
+  // Fixed-wing turn radius: --min-turn-radius (cells) or --min-turn-radius-m
+  // (metres, needs a frame); 0 = none, -1: the metres option not given.
+  double min_turn_radius = 0.0;
+  double min_turn_radius_m = -1.0;
   // Missions out (mission.hpp): --qgc-plan, --wpl, --mission-altitude, --takeoff, --land.
   std::string qgc_plan;
   std::string wpl;

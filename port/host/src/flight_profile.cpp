@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "mpso/flight_limits.hpp"
 #include "mpso/vec3.hpp"
@@ -9,6 +10,41 @@
 namespace mpso_host {
 namespace {
 constexpr double kDeg = 180.0 / 3.14159265358979323846;
+}  // namespace
+
+namespace {
+// Corners and runs as FlightLimits::is_corner counts them (exactly collinear
+// points are none), the radius that fits each in double.
+double tightest_radius(const PlanResult& r) {
+  std::vector<mpso::Vec3> dirs;  // the non-zero segments
+  for (std::size_t i = 0; i + 1 < r.waypoints.size(); ++i) {
+    const mpso::Vec3 d(r.waypoints[i + 1][0] - r.waypoints[i][0], r.waypoints[i + 1][1] - r.waypoints[i][1],
+                       r.waypoints[i + 1][2] - r.waypoints[i][2]);
+    if (d.x() != 0.0F || d.y() != 0.0F || d.z() != 0.0F) dirs.push_back(d);
+  }
+  const auto len = [](const mpso::Vec3& v) { return std::sqrt(static_cast<double>(v.squaredNorm())); };
+  // Runs: lengths between corners; tangent factors tan(theta / 2) at the corners between runs.
+  std::vector<double> runs, tans;
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    if (i == 0 || mpso::FlightLimits::is_corner(dirs[i - 1], dirs[i])) {
+      if (i > 0) {
+        const mpso::Vec3 u = dirs[i - 1], v = dirs[i];
+        const double c = static_cast<double>(u.dot(v)) / (len(u) * len(v));
+        const double theta = std::acos(std::max(-1.0, std::min(1.0, c)));
+        tans.push_back(std::tan(theta / 2.0));
+      }
+      runs.push_back(len(dirs[i]));
+    } else {
+      runs.back() += len(dirs[i]);
+    }
+  }
+  double best = -1.0;
+  for (std::size_t k = 0; k < tans.size(); ++k) {
+    const double fit = tans[k] > 0.0 ? std::min(runs[k], runs[k + 1]) / 2.0 / tans[k] : -1.0;
+    if (fit >= 0.0 && (best < 0.0 || fit < best)) best = fit;
+  }
+  return best;
+}
 }  // namespace
 
 double flight_limit_deg(float v, double off_from) {
@@ -51,6 +87,7 @@ FlightProfile flight_profile(const PlanResult& r, float max_climb_deg, float max
     prev = dir;
     have_prev = true;
   }
+  p.tightest_radius = tightest_radius(r);
   return p;
 }
 

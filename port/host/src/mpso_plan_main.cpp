@@ -93,20 +93,24 @@ void print_summary(const mpso_host::CliOptions& opt, const mpso_host::Scenario& 
   } else {
     std::printf("length      - (straight line %s)\n", format_float(line).c_str());
   }
-  const bool limited = p.max_climb_deg > 0.0F || p.max_descent_deg > 0.0F || p.max_turn_deg > 0.0F;
+  const bool limited =
+      p.max_climb_deg > 0.0F || p.max_descent_deg > 0.0F || p.max_turn_deg > 0.0F || p.min_turn_radius > 0.0F;
   if (limited) {
     const auto lim = [](float v, double off) {
       const double d = mpso_host::flight_limit_deg(v, off);
       return d > 0.0 ? mpso_host::format_float(static_cast<float>(d)) + " deg" : std::string("none");
     };
-    std::printf("limits      climb %s, descent %s, turn %s\n", lim(p.max_climb_deg, 90.0).c_str(),
-                lim(p.max_descent_deg, 90.0).c_str(), lim(p.max_turn_deg, 180.0).c_str());
+    std::printf("limits      climb %s, descent %s, turn %s, turn radius %s\n", lim(p.max_climb_deg, 90.0).c_str(),
+                lim(p.max_descent_deg, 90.0).c_str(), lim(p.max_turn_deg, 180.0).c_str(),
+                p.min_turn_radius > 0.0F ? (mpso_host::format_float(p.min_turn_radius) + " cells").c_str() : "none");
   }
   if (!o.result.waypoints.empty()) {
     const mpso_host::FlightProfile f =
         mpso_host::flight_profile(o.result, p.max_climb_deg, p.max_descent_deg, p.max_turn_deg);
-    std::printf("flight      steepest climb %.1f deg, steepest descent %.1f deg, sharpest turn %.1f deg\n",
-                f.steepest_climb(), f.steepest_descent(), f.sharpest_turn());
+    std::printf("flight      steepest climb %.1f deg, steepest descent %.1f deg, sharpest turn %.1f deg", f.steepest_climb(),
+                f.steepest_descent(), f.sharpest_turn());
+    if (f.tightest_radius >= 0.0) std::printf(", tightest turn radius %.2f cells", f.tightest_radius);
+    std::printf("\n");
   }
   if (o.status != mpso::Status::kUnreachable) {
     std::printf("iterations  %u (%s), evaluations %u\n", o.result.iterations, mpso::stop_reason_message(o.stop),
@@ -166,6 +170,19 @@ int run(int argc, char** argv) {
   params.max_climb_deg = static_cast<float>(opt.max_climb);
   params.max_descent_deg = static_cast<float>(opt.max_descent);
   params.max_turn_deg = static_cast<float>(opt.max_turn);
+  params.min_turn_radius = static_cast<float>(opt.min_turn_radius);
+  if (opt.min_turn_radius_m >= 0.0) {
+    if (!scenario.frame.has_metres()) {
+      return bad_input(
+          "--min-turn-radius-m needs a scenario with a frame (a cell size in metres); --min-turn-radius R takes cells");
+    }
+    const double cells = opt.min_turn_radius_m / scenario.frame.cell_size;
+    if (cells > static_cast<double>(mpso::kMaxTurnRadius)) {
+      return bad_input("--min-turn-radius-m " + mpso_host::cli::number_text(opt.min_turn_radius_m) + " is more than " +
+                       std::to_string(static_cast<int>(mpso::kMaxTurnRadius)) + " cells");
+    }
+    params.min_turn_radius = static_cast<float>(cells);
+  }
   if (opt.particles > mpso_host::kMaxParticles) {
     return bad_input("--particles " + std::to_string(opt.particles) + " is above this build's capacity of " +
                      std::to_string(mpso_host::kMaxParticles));
@@ -196,6 +213,12 @@ int run(int argc, char** argv) {
   result.limits_deg[0] = static_cast<float>(mpso_host::flight_limit_deg(params.max_climb_deg, 90.0));
   result.limits_deg[1] = static_cast<float>(mpso_host::flight_limit_deg(params.max_descent_deg, 90.0));
   result.limits_deg[2] = static_cast<float>(mpso_host::flight_limit_deg(params.max_turn_deg, 180.0));
+  result.min_turn_radius = params.min_turn_radius;
+  if (!outcome.result.waypoints.empty()) {
+    result.tightest_radius =
+        mpso_host::flight_profile(outcome.result, params.max_climb_deg, params.max_descent_deg, params.max_turn_deg)
+            .tightest_radius;
+  }
   result.plan_ms = outcome.plan_ms;
   result.reach_ms = outcome.reach_ms;
   const bool searched = st == mpso::Status::kOk || st == mpso::Status::kNoPathFound ||
@@ -226,7 +249,8 @@ int run(int argc, char** argv) {
   if (st == mpso::Status::kNotFlyable || st == mpso::Status::kFlyableUndecided) {
     warn(std::string(mpso::status_message(st)) + " (limits: climb " + mpso_host::cli::number_text(opt.max_climb) +
          ", descent " + mpso_host::cli::number_text(opt.max_descent) + ", turn " +
-         mpso_host::cli::number_text(opt.max_turn) + " degrees; 0 = none)");
+         mpso_host::cli::number_text(opt.max_turn) + " degrees, turn radius " +
+         mpso_host::cli::number_text(static_cast<double>(params.min_turn_radius)) + " cells; 0 = none)");
   }
 
   // Every output file is built first and written all or none.
@@ -236,6 +260,7 @@ int run(int argc, char** argv) {
     caption.max_climb_deg = params.max_climb_deg;
     caption.max_descent_deg = params.max_descent_deg;
     caption.max_turn_deg = params.max_turn_deg;
+    caption.min_turn_radius = params.min_turn_radius;
     files.emplace_back(opt.svg, mpso_host::render_svg(scenario, outcome.result, caption));
   }
   if (mission && st == mpso::Status::kOk) {

@@ -186,7 +186,10 @@ std::string result_to_json(const PlanResult& r) {
   ojson limits = ojson::object();
   const char* const names[3] = {"max_climb_deg", "max_descent_deg", "max_turn_deg"};
   for (int k = 0; k < 3; ++k) limits[names[k]] = r.limits_deg[k] > 0.0F ? float_value(r.limits_deg[k]) : ojson(nullptr);
+  limits["min_turn_radius"] = r.min_turn_radius > 0.0F ? float_value(r.min_turn_radius) : ojson(nullptr);
   j["limits"] = limits;
+  j["tightest_turn_radius"] =
+      r.tightest_radius >= 0.0 ? float_value(static_cast<float>(r.tightest_radius)) : ojson(nullptr);
   ojson timings = ojson::object();
   timings["plan_ms"] = milliseconds(r.plan_ms);
   timings["reach_ms"] = milliseconds(r.reach_ms);

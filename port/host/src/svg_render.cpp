@@ -1205,6 +1205,12 @@ std::string profile_panel(const Scenario& s, const PlanResult& r, const SvgCapti
   o += rotated_label(area.x + 22.0, trn.y + trn.h / 2.0, "turn");
   o += text(note_x, trn.y + 16.0, "sharpest turn " + deg(turn_max), "note");
   o += text(note_x, trn.y + 30.0, limit_text("turn", lim_turn), "note");
+  if (cap.min_turn_radius > 0.0F) {
+    // Fixed wings: the path's tightest corner against the radius asked for.
+    const std::string fit = p.tightest_radius >= 0.0 ? num(p.tightest_radius) + " cells" : std::string("no corner");
+    o += text(note_x, trn.y + 44.0,
+              "tightest radius " + fit + " (limit " + num(static_cast<double>(cap.min_turn_radius)) + ")", "note");
+  }
   return o + "</g>\n";
 }
 

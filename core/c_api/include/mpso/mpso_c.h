@@ -128,6 +128,8 @@ typedef struct mpso_params {
   float max_climb_deg;            /* 0..90, 0 = no limit: atan2(dz, horizontal length) of a segment */
   float max_descent_deg;          /* 0..90, 0 = no limit: atan2(-dz, horizontal length) */
   float max_turn_deg;             /* 0..180, 0 = no limit: angle between consecutive segment directions */
+  float min_turn_radius;          /* cells, 0..16384, 0 = none: at a corner of angle t, R tan(t/2) <= half of each
+                                     straight run beside it (a fixed wing's fillet fits) */
 } mpso_params;
 
 /* blocked_cells of a progress without a path: worse than any path. */

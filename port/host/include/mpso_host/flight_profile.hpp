@@ -24,6 +24,10 @@ struct FlightProfile {
   std::vector<double> climb;  // per segment, degrees (negative: descent)
   std::vector<bool> seg_over;  // per segment: beyond the climb or descent limit
   std::vector<Turn> turns;    // between consecutive segments of non-zero length
+  // The largest fillet radius that fits at the tightest corner (the
+  // smallest over corners of min(run before, run after) / 2 / tan(theta / 2),
+  // runs between corners as FlightLimits counts them), cells; < 0 without a corner.
+  double tightest_radius = -1.0;
 
   double steepest_climb() const;    // degrees, 0 without climbs
   double steepest_descent() const;  // degrees, positive, 0 without descents

@@ -20,8 +20,12 @@
 //   "waypoint_count"      the search's waypoint count n in effect (the preset's or --waypoints, raised for a
 //                         guide route's turns); a path has n + 2 points (start and goal included)
 //   "grid"                [x, y, z] the scenario's extent, cells
-//   "limits"              {"max_climb_deg": d|null, "max_descent_deg": d|null, "max_turn_deg": d|null}: the
-//                         flight limits in effect (flight_limits.hpp), null = none
+//   "limits"              {"max_climb_deg": d|null, "max_descent_deg": d|null, "max_turn_deg": d|null,
+//                         "min_turn_radius": cells|null}: the flight limits in effect (flight_limits.hpp),
+//                         null = none
+//   "tightest_turn_radius" cells: the largest fillet radius that fits at the path's tightest corner (each
+//                         corner's R with R tan(theta / 2) = half of its shorter straight run), null
+//                         without a path or a corner
 //   "timings"             {"plan_ms": t, "reach_ms": t}: planner start + search, the separate reachability
 //                         proof (0 when the preset's guide wave is the proof), milliseconds to 1 us. The only
 //                         key that differs between two runs with the same input; always last.
@@ -31,7 +35,8 @@
 //    "waypoints": [[2, 2, 2], [5.25390625, 4.18359375, 4.328125], ..., [23, 23, 23]],
 //    "iterations": 25, "evaluations": 210, "seed": 1, "stop_reason": "converged", "preset": "tuned",
 //    "particles": 10, "waypoint_count": 8, "grid": [25, 25, 25],
-//    "limits": {"max_climb_deg": null, "max_descent_deg": null, "max_turn_deg": null},
+//    "limits": {"max_climb_deg": null, "max_descent_deg": null, "max_turn_deg": null, "min_turn_radius": null},
+//    "tightest_turn_radius": 1.46,
 //    "timings": {"plan_ms": 0.719, "reach_ms": 0.0}}
 //
 // Numbers. Waypoint coordinates lie on the planner's 1/256-cell lattice; each
@@ -82,6 +87,8 @@ struct PlanResult {
   int waypoint_count = 0;            // the search's n in effect
   int grid[3] = {0, 0, 0};           // scenario extent, cells
   float limits_deg[3] = {0.0F, 0.0F, 0.0F};  // climb, descent, turn in effect; 0 = none
+  float min_turn_radius = 0.0F;              // cells in effect; 0 = none
+  double tightest_radius = -1.0;             // cells (flight_profile.hpp); < 0: no path or no corner
   double plan_ms = 0.0;
   double reach_ms = 0.0;
 };

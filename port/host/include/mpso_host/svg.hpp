@@ -26,6 +26,7 @@ struct SvgCaption {
   float max_climb_deg = 0.0F;
   float max_descent_deg = 0.0F;  // a positive number: the steepest descent allowed
   float max_turn_deg = 0.0F;
+  float min_turn_radius = 0.0F;  // cells; 0 = none (the profile names it and the path's tightest radius)
 };
 
 std::string render_svg(const Scenario& scenario, const PlanResult& result, const SvgCaption& caption);
