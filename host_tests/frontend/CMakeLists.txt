@@ -409,7 +409,7 @@ cli_test(bad_stdin_over_256_mib --expect 2 --one-line-error --stderr-contains "m
 cli_test(convert_from_stdin --expect 0 --stdin ${SCEN}/paper-env2.json
   --file-contains ${WORK}/env2-stdin.json "\"name\": \"paper-env2\"" -- ${CONVERT} - -o ${WORK}/env2-stdin.json)
 cli_test(result_echoes_the_run --expect 3
-  --stdout-contains "\"grid\": [25, 25, 25], \"limits\": {\"max_climb_deg\": 40, \"max_descent_deg\": null, \"max_turn_deg\": null}"
+  --stdout-contains "\"grid\": [25, 25, 25], \"limits\": {\"max_climb_deg\": 40, \"max_descent_deg\": null, \"max_turn_deg\": null, \"min_turn_radius\": null}, \"tightest_turn_radius\": null"
   -- ${PLAN} ${DATA}/shaft.json --json --max-climb 40)
 
 # --- JSON Schema files (port/host/schema/), checked with python3-jsonschema --

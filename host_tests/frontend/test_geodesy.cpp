@@ -260,7 +260,8 @@ TEST_CASE("result JSON: metres and geodetic keys after waypoints, exact doubles"
   const std::string kTail =
       "\"iterations\": 120, \"evaluations\": 1210, \"seed\": 1, \"stop_reason\": \"none\", \"preset\": \"\", "
       "\"particles\": 0, \"waypoint_count\": 0, \"grid\": [0, 0, 0], "
-      "\"limits\": {\"max_climb_deg\": null, \"max_descent_deg\": null, \"max_turn_deg\": null}, "
+      "\"limits\": {\"max_climb_deg\": null, \"max_descent_deg\": null, \"max_turn_deg\": null, \"min_turn_radius\": null}, "
+      "\"tightest_turn_radius\": null, "
       "\"timings\": {\"plan_ms\": 0.0, \"reach_ms\": 0.0}}\n";
   mpso_host::PlanResult r;
   r.status = "ok";

@@ -157,7 +157,8 @@ TEST_CASE("result JSON has the documented shape and key order") {
   const std::string tail =
       "\"iterations\": 120, \"evaluations\": 1210, \"seed\": 1, \"stop_reason\": \"converged\", \"preset\": \"tuned\", "
       "\"particles\": 10, \"waypoint_count\": 1, \"grid\": [25, 25, 25], "
-      "\"limits\": {\"max_climb_deg\": 40, \"max_descent_deg\": null, \"max_turn_deg\": 75.5}, "
+      "\"limits\": {\"max_climb_deg\": 40, \"max_descent_deg\": null, \"max_turn_deg\": 75.5, \"min_turn_radius\": null}, "
+      "\"tightest_turn_radius\": null, "
       "\"timings\": {\"plan_ms\": 1.235, \"reach_ms\": 0.0}}\n";
   CHECK(mpso_host::result_to_json(r) ==
         "{\"schema\": \"mpso-result/1\", \"status\": \"ok\", \"length\": 37.25, "
