@@ -289,12 +289,14 @@ add_executable(mpso-mission-check check_mission.cpp)
 target_link_libraries(mpso-mission-check PRIVATE mpso::host_mission mpso::warnings)
 target_sources(mpso_frontend_tests PRIVATE test_svg.cpp)
 
-# --- flight limits (issue 10) -----------------------------------------------
-# The bar: 64^3 cities and floating-slab fields, 40/30/75 degrees, at least 8
-# of 10 worlds solved, every returned path within the limits.
-foreach(kind urban slabs)
+# --- flight limits (issues 10 and 17) ----------------------------------------
+# The bar: 64^3 cities, floating-slab fields and walls with windows, 40/30/75
+# degrees, all 10 worlds solved (with the flight-limit lattice; before it 8
+# of 10 cities and slab fields, and 3 of 50 walls worlds), every returned
+# path within the limits.
+foreach(kind urban slabs walls)
   add_test(NAME frontend_flight_limits_bar_${kind}_64
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/flight_limits_bar.sh ${GEN} ${PLAN} ${CHECK} ${kind} 64 8 ${WORK})
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/flight_limits_bar.sh ${GEN} ${PLAN} ${CHECK} ${kind} 64 10 ${WORK})
 endforeach()
 # The flyable bar (issue 17): mpso-plan against the exhaustive lattice
 # search of check_flyable (support/flyable_reference.hpp, no core code) on

@@ -103,17 +103,17 @@ class FlightLimits {
   // corner), kNoFillet for a reversal. Only with a radius set.
   float corner_tangent(const Vec3& u, const Vec3& v) const {
     if (!is_corner(u, v)) return 0.0F;
-    const Vec3 c = cross(u, v);
-    const float nu = std::sqrt(dot(u, u));
-    const float nv = std::sqrt(dot(v, v));
-    const float den = nu * nv + dot(u, v);
+    const Vec3 c = cross3(u, v);
+    const float nu = std::sqrt(dot3(u, u));
+    const float nv = std::sqrt(dot3(v, v));
+    const float den = nu * nv + dot3(u, v);
     if (!(den > 0.0F)) return kNoFillet;
-    return radius_ * std::sqrt(dot(c, c)) / den;
+    return radius_ * std::sqrt(dot3(c, c)) / den;
   }
   // A corner at all: the direction changes.
   static bool is_corner(const Vec3& u, const Vec3& v) {
-    const Vec3 c = cross(u, v);
-    return !(c.x() == 0.0F && c.y() == 0.0F && c.z() == 0.0F && dot(u, v) > 0.0F);
+    const Vec3 c = cross3(u, v);
+    return !(c.x() == 0.0F && c.y() == 0.0F && c.z() == 0.0F && dot3(u, v) > 0.0F);
   }
   // Excess of a run of length `run` whose corners need tangents t_in and
   // t_out (0 at the start or goal); 0 when both fit in its halves.
@@ -129,8 +129,8 @@ class FlightLimits {
   static constexpr float kNoFillet = 1.0e30F;
 
   // Written out in one order (no Eigen reduction: see vec3.hpp).
-  static float dot(const Vec3& a, const Vec3& b) { return a.x() * b.x() + a.y() * b.y() + a.z() * b.z(); }
-  static Vec3 cross(const Vec3& a, const Vec3& b) {
+  static float dot3(const Vec3& a, const Vec3& b) { return a.x() * b.x() + a.y() * b.y() + a.z() * b.z(); }
+  static Vec3 cross3(const Vec3& a, const Vec3& b) {
     return Vec3(a.y() * b.z() - a.z() * b.y(), a.z() * b.x() - a.x() * b.z(), a.x() * b.y() - a.y() * b.x());
   }
 
