@@ -352,8 +352,12 @@ static void test_flight_limits(void) {
   params.min_turn_radius = -1.0F;
   CHECK(mpso_plan(p, low, high, &params, 1, &pr) == MPSO_INVALID_PARAMETER);
   {
-    const uint32_t nan_bits = 0x7FC00000U; /* a quiet NaN, without <math.h> (bare metal has none) */
-    memcpy(&params.min_turn_radius, &nan_bits, sizeof nan_bits);
+    /* A quiet NaN, without <math.h> (bare metal has none): a union reads the bits in C. */
+    const union {
+      uint32_t bits;
+      float value;
+    } quiet_nan = {0x7FC00000U};
+    params.min_turn_radius = quiet_nan.value;
   }
   CHECK(mpso_plan(p, low, high, &params, 1, &pr) == MPSO_INVALID_PARAMETER);
   params.min_turn_radius = 20000.0F; /* past the lattice's range */
