@@ -13,7 +13,7 @@ struct Params {
   float c1;                         // cognitive factor (pull to pbest)
   float c2;                         // social factor (pull to gbest)
   float max_speed;                  // velocity clamp per coordinate, cells per iteration
-  std::uint16_t max_iterations;     // hard stop, 1..65535
+  std::uint16_t max_iterations;     // hard stop, 1..65535 (twice that with the flight-limit lattice's route polished)
   std::uint16_t stall_iterations;   // error-factor window: iterations without progress before stopping
   float error_factor;               // progress = gbest length drops by more than this fraction
   std::uint8_t repair_radius;       // cells searched around a waypoint inside an obstacle (0 = no repair)

@@ -246,10 +246,10 @@ class Planner {
 
  private:
   enum class Phase : std::uint8_t { kIdle, kInit, kSwarm, kRefine, kGuide, kFlyable, kDone };
-  // What the limit-aware search gave: not run, a route now in gbest, a proof
-  // that the lattice holds no flyable path, a route over MaxWaypoints, or no
-  // answer (its store ran out, or the lattice cannot join the start's and
-  // the goal's heights: flyable_search.hpp).
+  // What the limit-aware search gave: not run, a route (waiting in
+  // fly_route_, then polished), a proof that the lattice holds no flyable
+  // path, a route over MaxWaypoints, or no answer (its store ran out, or
+  // the lattice cannot decide these limits: flyable_search.hpp).
   enum class FlyOutcome : std::uint8_t { kNotRun, kAdopted, kProvenNone, kOverWaypoints, kUndecided };
 
   bool has_gbest() const { return have_gbest_; }
@@ -490,10 +490,8 @@ class Planner {
 
   // A guide route seeded the swarm and gbest is feasible (collision-free and
   // within the flight limits): with Params::swarm_when_guided off, an
-  // iteration is the gbest refinement alone.
-  // A guide route seeded the swarm and gbest is feasible (collision-free and
-  // within the flight limits): with Params::swarm_when_guided off, an
-  // iteration is the gbest refinement alone.
+  // iteration is the gbest refinement alone. While the lattice's route is
+  // polished (finish()), always.
   bool refine_only() const {
     if (polishing_) return true;
     return !params_.swarm_when_guided && params_.refine_gbest && guide_seeded_ > 0 && best_cost().feasible();
