@@ -351,15 +351,7 @@ static void test_flight_limits(void) {
   CHECK(params.min_turn_radius == 0.0F); /* the presets have none */
   params.min_turn_radius = -1.0F;
   CHECK(mpso_plan(p, low, high, &params, 1, &pr) == MPSO_INVALID_PARAMETER);
-  {
-    /* A quiet NaN, without <math.h> (bare metal has none): a union reads the bits in C. */
-    const union {
-      uint32_t bits;
-      float value;
-    } quiet_nan = {0x7FC00000U};
-    params.min_turn_radius = quiet_nan.value;
-  }
-  CHECK(mpso_plan(p, low, high, &params, 1, &pr) == MPSO_INVALID_PARAMETER);
+  /* (NaN is refused by the core's own test and the command line's; C here has no <math.h> on bare metal.) */
   params.min_turn_radius = 20000.0F; /* past the lattice's range */
   CHECK(mpso_plan(p, low, high, &params, 1, &pr) == MPSO_INVALID_PARAMETER);
 }
