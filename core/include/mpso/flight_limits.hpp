@@ -99,10 +99,9 @@ class FlightLimits {
   constexpr bool radius() const { return radius_on_; }
 
   // R tan(theta / 2) of the corner between directions u and v (both not
-  // zero): 0 when they are exactly collinear and point the same way (no
-  // corner), kNoFillet for a reversal. Only with a radius set.
+  // zero, and is_corner(u, v)), kNoFillet for a reversal. Only with a
+  // radius set.
   float corner_tangent(const Vec3& u, const Vec3& v) const {
-    if (!is_corner(u, v)) return 0.0F;
     const Vec3 c = cross3(u, v);
     const float nu = std::sqrt(dot3(u, u));
     const float nv = std::sqrt(dot3(v, v));

@@ -41,19 +41,23 @@
 //
 // Memory: the caller's FlyableStore, any capacity: per state (node) 20
 // bytes, two hash slots (8 bytes) and a heap entry (4 bytes), 32 bytes; per
-// cell of the extent 2 bytes of cost and 8 bucket bits, 3 bytes
-// (FlyableScratch<N, Cells> holds them statically: at 25^3 with 1024 states
-// 79 KB). A search that needs more states or cells than the store holds
-// ends over_capacity(): not a proof.
+// cell of the extent 2 bytes of cost and 8 bucket bits, 3 bytes; a table of
+// 16 bytes per primitive and 4 per swept cell (FlyableScratch<N, Cells,
+// Primitives, Swept> holds them statically: at 25^3 with 1,280 states, 98
+// primitives and 1,024 swept cells, 100,112 bytes). A search that needs more
+// states, cells or primitives than the store holds ends over_capacity(): not
+// a proof.
 //
-// Work: one step() relaxes one cell of the turn-free pass (at most H moves,
-// H <= 578 primitives, each one segment walk of at most 3 K + 4 cell events,
-// plus a scan of at most one bucket plane, C / 32 words for C cells) or
-// expands one state (at most H moves, each a turn test, a segment walk and a
-// hash probe, plus a heap update of log2(N) swaps). A whole search: at most
-// C cell steps, plus C / 32 words per bucket of the pass (one bucket per cell
-// of the longest cost), plus N expansions. route() then costs at most L * 32 segment walks of at most
-// the route's length each (L the lattice route's moves).
+// Work: begin() walks each primitive's box once against a one-cell probe
+// (sweep_moves()). One step() relaxes one cell of the turn-free pass (at most
+// H moves, H <= 578 primitives, each a few bit tests of its swept cells, plus
+// a scan of at most one bucket plane, C / 32 words for C cells) or expands
+// one state (at most H moves, each a turn test, the swept cells' bit tests
+// and a hash probe, plus a heap update of log2(N) swaps). A whole search: at
+// most C cell steps, plus C / 32 words per bucket of the pass (one bucket per
+// cell of the longest cost), plus N expansions. route() then costs at most
+// L * 32 segment walks of at most the route's length each (L the lattice
+// route's moves).
 #pragma once
 
 #include <cmath>
@@ -72,15 +76,11 @@ struct FlyableNode {
   std::uint32_t cell;    // x + X (y + Y z) over the grid's extent
   std::uint32_t parent;  // node number, kNoNode for the start
   std::uint32_t heap;    // position in the open heap, kNoNode once closed
-  float g;               // cost from the start (length + turn costs)
+  float g;               // cost from the start (the moves' lengths)
   std::uint16_t heading; // primitive of the move that arrived, kNoHeading at the start
   std::uint16_t unused;
 };
 
-// Views of the caller's arrays: `slots` has slot_mask + 1 entries, a power of
-// two of at least 2 capacity. A search uses as many of them as its states
-// need (the table doubles at half load, from 4,096), so its cost, page
-// faults on a host included, follows the states it makes, not the store.
 struct FlyablePrimitive {
   std::int8_t d[3];
   std::uint8_t length2;     // dx^2 + dy^2 + dz^2
@@ -102,6 +102,10 @@ constexpr std::uint32_t kMaxFlyablePrimitives = 578U;
 // 7x7x7 block 1,264. Moves past the pool are walked instead (same answers).
 constexpr std::uint32_t kFlyableSweptCells = 4096U;
 
+// Views of the caller's arrays: `slots` has slot_mask + 1 entries, a power of
+// two of at least 2 capacity. A search uses as many of them as its states
+// need (the table doubles at half load, from 4,096), so its cost, page
+// faults on a host included, follows the states it makes, not the store.
 struct FlyableStore {
   FlyablePrimitive* primitives;  // primitive_capacity entries
   std::int32_t* swept;           // swept_capacity entries
@@ -112,7 +116,7 @@ struct FlyableStore {
   std::uint32_t* heap;   // node numbers, a binary heap on (f, -g, number)
   std::uint32_t capacity;
   std::uint32_t slot_mask;
-  std::uint32_t used;    // nodes of the last search (their slots are cleared by the next)
+  std::uint32_t used;    // nodes of the current (or last) search
   // The turn-free pass, for up to cell_capacity cells of the extent:
   std::uint16_t* to_goal;   // a cell's cost to the goal in 1/16 cells, rounded down; 0xFFFF: out of reach
   std::uint32_t* buckets;   // kFlyableBuckets bit planes of flyable_bucket_words(cell_capacity) words
@@ -267,6 +271,8 @@ class FlyableSearch {
     if (fits) sweep_moves();
     start_ = start;
     goal_ = goal;
+    start_cell_ = index_of(start);
+    goal_cell_ = index_of(goal);
     store.used = 0U;
     reset_table(store.slot_mask + 1U < kFirstTable ? store.slot_mask + 1U : kFirstTable);
     heap_size_ = 0;
@@ -291,8 +297,8 @@ class FlyableSearch {
     stop_bucket_ = kSaturated / 16U;  // until the start is settled
     pass_complete_ = false;
     cap16_ = kUnreached;
-    store.to_goal[index_of(goal)] = 0U;
-    bucket_add(index_of(goal), 0U);
+    store.to_goal[goal_cell_] = 0U;
+    bucket_add(goal_cell_, 0U);
     state_ = State::kToGoal;
   }
 
@@ -311,7 +317,7 @@ class FlyableSearch {
     const std::uint32_t current = pop();
     FlyableNode& node = store_->nodes[current];
     ++expanded_;
-    if (node.cell == index_of(goal_)) {
+    if (node.cell == goal_cell_) {
       found_ = current;
       state_ = State::kFound;
       return false;
@@ -324,9 +330,7 @@ class FlyableSearch {
     for (int j = 0; j < lattice_.size(); ++j) {
       const FlyablePrimitive& p = lattice_[j];
       const Cell next{c.x + p.d[0], c.y + p.d[1], c.z + p.d[2]};
-      if (next.x < 0 || next.y < 0 || next.z < 0 || next.x >= extent_.x || next.y >= extent_.y ||
-          next.z >= extent_.z)
-        continue;
+      if (!inside(next)) continue;
       if (heading != kNoHeading && j != heading && limits_.turn_excess(in, lattice_.direction(j)) != 0.0F) continue;
       const float cost = g + lattice_.length(j);
       const std::uint32_t key = static_cast<std::uint32_t>(static_cast<std::int64_t>(node.cell) + p.cell_step);
@@ -473,14 +477,14 @@ class FlyableSearch {
     std::uint32_t ci = kNoNode;
     while (ci == kNoNode) {
       if (pending_ == 0U || bucket_ > stop_bucket_) {
-        if (st.to_goal[index_of(start_)] == kUnreached) {
+        if (st.to_goal[start_cell_] == kUnreached) {
           state_ = State::kExhausted;
           return;
         }
         pass_complete_ = pending_ == 0U;
         cap16_ = pass_complete_ ? kUnreached : (stop_bucket_ + 1U) * 16U;
         state_ = State::kSearching;
-        push(add(index_of(start_), kNoHeading, kNoNode, 0.0F));
+        push(add(start_cell_, kNoHeading, kNoNode, 0.0F));
         return;
       }
       std::uint32_t* words = plane(bucket_);
@@ -504,7 +508,7 @@ class FlyableSearch {
     // Once the start is settled the pass goes on to twice its cost (plus 8
     // cells), enough for the search's frontier; the rest of a large map is
     // left (its cells get the cap as their heuristic).
-    if (ci == index_of(start_)) {
+    if (ci == start_cell_) {
       const std::uint32_t stop = 2U * bucket_ + 8U;
       stop_bucket_ = stop < kSaturated / 16U ? stop : kSaturated / 16U;
     }
@@ -588,8 +592,7 @@ class FlyableSearch {
       std::uint32_t used = 0;
       for (int j = 0; j < lattice_.size(); ++j) {
         FlyablePrimitive& p = store_->primitives[j];
-        p.bit_step = p.d[0] + p.d[1] * static_cast<std::int32_t>(Plane::kRowBits) +
-                     p.d[2] * static_cast<std::int32_t>(Plane::kPlaneBits);
+        p.bit_step = bit_offset<Plane>(p.d[0], p.d[1], p.d[2]);
         const LatticePoint to{(mid + p.d[0]) * kLatticeScale, (mid + p.d[1]) * kLatticeScale,
                               (mid + p.d[2]) * kLatticeScale};
         p.first = static_cast<std::uint16_t>(used);
@@ -604,8 +607,7 @@ class FlyableSearch {
                 fits = false;
                 break;
               }
-              store_->swept[used++] = dx + dy * static_cast<std::int32_t>(Plane::kRowBits) +
-                                      dz * static_cast<std::int32_t>(Plane::kPlaneBits);
+              store_->swept[used++] = bit_offset<Plane>(dx, dy, dz);
               ++p.count;
             }
         if (!fits) {
@@ -614,6 +616,11 @@ class FlyableSearch {
         }
       }
     }
+  }
+  // What a move of (dx, dy, dz) cells adds to a cell's bit in the plane.
+  template <class Plane>
+  static std::int32_t bit_offset(int dx, int dy, int dz) {
+    return dx + dy * static_cast<std::int32_t>(Plane::kRowBits) + dz * static_cast<std::int32_t>(Plane::kPlaneBits);
   }
   static int lower(int d) { return (d < 0 ? d : 0) - 1; }
   static int upper(int d) { return (d > 0 ? d : 0) + 1; }
@@ -726,15 +733,17 @@ class FlyableSearch {
   Cell start_{0, 0, 0};
   Cell goal_{0, 0, 0};
   Cell extent_{0, 0, 0};
+  std::uint32_t start_cell_ = 0;  // index_of(start_), index_of(goal_)
+  std::uint32_t goal_cell_ = 0;
   static constexpr std::uint32_t kFirstTable = 4096U;
   std::uint32_t table_mask_ = 0;  // the state table's slots in use, minus 1
   std::uint32_t heap_size_ = 0;
   std::uint32_t relaxed_ = 0;
   std::uint32_t bucket_ = 0;     // the turn-free pass's lowest open bucket
+  std::uint32_t scan_word_ = 0;  // where its scan of that bucket's plane stands
   std::uint32_t stop_bucket_ = 0;  // the pass ends after this bucket (set when the start is settled)
   std::uint32_t cap16_ = 0;        // the heuristic's cap, in 1/16 cells
   bool pass_complete_ = false;     // the pass reached every cell that reaches the goal
-  std::uint32_t scan_word_ = 0;  // where its scan of that bucket's plane stands
   std::uint32_t bucket_words_ = 0;
   std::uint32_t bucket_count_[kFlyableBuckets] = {};
   std::uint32_t pending_ = 0;  // open cells in all buckets

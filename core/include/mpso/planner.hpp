@@ -46,6 +46,12 @@
 namespace mpso {
 
 
+// Any flight limit set in `p` (a turn radius included): the searches that
+// use a flight-limit lattice store when one is lent.
+inline bool has_flight_limits(const Params& p) {
+  return FlightLimits(p.max_climb_deg, p.max_descent_deg, p.max_turn_deg, p.min_turn_radius).any();
+}
+
 struct Progress {
   Status status;              // kRunning while the search goes on
   std::uint16_t iteration;    // completed swarm iterations
@@ -100,7 +106,7 @@ class Planner {
     params_ = params;
     rng_ = Xorshift32(seed);
     guide_.reset(scratch);
-    fly_store_ = eval_limits_any(params) ? fly : nullptr;
+    fly_store_ = has_flight_limits(params) ? fly : nullptr;
     fly_turns_ = 0;
     polishing_ = false;
     iteration_limit_ = params.max_iterations;
@@ -532,10 +538,6 @@ class Planner {
     phase_ = Phase::kDone;
   }
 
-  static bool eval_limits_any(const Params& p) {
-    return FlightLimits(p.max_climb_deg, p.max_descent_deg, p.max_turn_deg, p.min_turn_radius).any();
-  }
-
   // Before the swarm, with flight limits and a store: the lattice search.
   void begin_flyable() {
     if (fly_store_ == nullptr || fly_outcome_ != FlyOutcome::kNotRun) return;
@@ -560,14 +562,12 @@ class Planner {
       return;
     }
     if (!fly_.found()) return;  // over its store's capacity: undecided
-    Vec3 turns[static_cast<std::size_t>(MaxWaypoints)];
-    fly_turns_ = fly_.route(MaxWaypoints, [&turns](int k, const Vec3& p) { turns[k] = p; });
+    fly_turns_ = fly_.route(MaxWaypoints, [this](int k, const Vec3& p) { fly_route_.col(k) = p; });
     if (fly_turns_ > MaxWaypoints) {
       fly_outcome_ = FlyOutcome::kOverWaypoints;
       return;
     }
     fly_outcome_ = FlyOutcome::kAdopted;
-    for (int i = 0; i < fly_turns_; ++i) fly_route_.col(i) = turns[i];
     if (fly_turns_ > waypoints()) eval_.set_waypoints(fly_turns_);
   }
 

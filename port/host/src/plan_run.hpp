@@ -172,9 +172,8 @@ RunOutcome run_on(const RunRequest& req) {
 
   t0 = std::chrono::steady_clock::now();
   auto& planner = ws.planner;
-  const bool limits = mpso::FlightLimits(req.params.max_climb_deg, req.params.max_descent_deg, req.params.max_turn_deg).any();
   out.status = planner.start(ws.grid, s.start, s.goal, req.params, req.seed, &ws.guide,
-                             limits ? flyable_store() : nullptr);
+                             mpso::has_flight_limits(req.params) ? flyable_store() : nullptr);
   if (out.status != mpso::Status::kOk) return out;
   // One evaluation per step: the same search as plan() (the budget only cuts
   // the work into pieces), sampled after every iteration for the plot.
