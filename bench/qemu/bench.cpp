@@ -26,10 +26,10 @@ using Planner = mpso::Planner<Grid, 10, 8>;
 Grid g_grid;
 Planner g_planner;
 Planner::Scratch g_scratch;  // the guide's bit planes: static, never on the stack
-// The flight-limit lattice: 1280 states (40 KiB), the grid's cells (46 KiB)
-// and the 5x5x5 block's moves, as much as the STM32F405 (128 KB) holds
-// beside the rest (the determinism probe's store).
-using FlyScratch = mpso::FlyableScratch<1280, 25 * 25 * 25, 98, 1024>;
+// The flight-limit lattice: 640 states (22 KB), the grid's cells (27 KB)
+// and the 5x5x5 block's moves (4.5 KB): with the planner and its guide
+// scratch, within the 64 KiB the issue allows (the determinism probe's store).
+using FlyScratch = mpso::FlyableScratch<640, 25 * 25 * 25, 98, 640, mpso::FlyableCosts::kCompact>;
 FlyScratch g_fly;
 
 // Two walls whose windows are 16 cells apart in height (the determinism

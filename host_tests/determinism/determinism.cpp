@@ -26,10 +26,10 @@ Grid g_grid;
 mpso::ReachScratch<Grid> g_reached;
 Planner g_planner;
 Planner::Scratch g_scratch;  // lent to the "tuned-scratch" cases; static, never on the stack
-// Lent to "tuned-limits": 1280 states (40 KB), the grid's cells (46 KB) and
-// the 5x5x5 block's moves (the limits here need no finer one), what the
-// 128 KB of the STM32F405 leave for it.
-mpso::FlyableScratch<1280, 25 * 25 * 25, 98, 1024> g_fly;
+// Lent to "tuned-limits": the Cortex-M4F store of bench/qemu/bench.cpp, 640
+// states, the grid's cells and the 5x5x5 block's moves (the limits here need
+// no finer one): with the planner and its guide scratch within 64 KiB.
+mpso::FlyableScratch<640, 25 * 25 * 25, 98, 640, mpso::FlyableCosts::kCompact> g_fly;
 
 struct Fnv {
   std::uint64_t h = 14695981039346656037ULL;

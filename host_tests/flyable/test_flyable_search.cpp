@@ -22,6 +22,8 @@ constexpr int kEdge = 12;
 using Grid = mpso::OccupancyGrid<kEdge, kEdge, kEdge>;
 using Planner = mpso::Planner<Grid, 10, 64>;
 using Scratch = mpso::FlyableScratch<kEdge * kEdge * kEdge * 60, kEdge * kEdge * kEdge>;
+using CompactScratch = mpso::FlyableScratch<kEdge * kEdge * kEdge * 60, kEdge * kEdge * kEdge, 578, 4096,
+                                            mpso::FlyableCosts::kCompact>;
 
 Grid g_grid;
 Planner::Scratch g_guide;
@@ -121,7 +123,10 @@ std::string planner_path_fault(const World& w, const Limits& l) {
 
 }  // namespace
 
-TEST_CASE("flyable search: the same existence answer as the exhaustive reference, routes within the limits") {
+namespace {
+// The direct search (as planned), and the pass at once with wide and with
+// compact costs: the same answers.
+void check_against_reference(mpso::FlyableStore& store, std::uint32_t direct) {
   mpso::Xorshift32 rng(2026U);
   int found = 0, proven_none = 0;
   for (int trial = 0; trial < 120; ++trial) {
@@ -130,7 +135,7 @@ TEST_CASE("flyable search: the same existence answer as the exhaustive reference
     CAPTURE(trial);
     const mpso_ref::RefResult ref = reference(w, l);
     mpso::FlyableSearch<Grid> search;
-    search.begin(g_grid, w.start, w.goal, mpso::FlightLimits(l.climb, l.descent, l.turn), *g_fly.get());
+    search.begin(g_grid, w.start, w.goal, mpso::FlightLimits(l.climb, l.descent, l.turn), store, direct);
     std::uint32_t units = 0;
     while (search.step()) REQUIRE(++units < 50U * kEdge * kEdge * kEdge * 60U);
     REQUIRE_FALSE(search.over_capacity());
@@ -176,6 +181,14 @@ TEST_CASE("flyable search: the same existence answer as the exhaustive reference
   CHECK(found >= 30);
   CHECK(proven_none >= 10);
 }
+}  // namespace
+
+TEST_CASE("flyable search: the same existence answer as the exhaustive reference, routes within the limits") {
+  static CompactScratch compact;
+  SUBCASE("direct search first") { check_against_reference(*g_fly.get(), mpso::FlyableSearch<Grid>::kDirectExpansions); }
+  SUBCASE("the pass at once, wide costs") { check_against_reference(*g_fly.get(), 0U); }
+  SUBCASE("the pass at once, compact costs") { check_against_reference(*compact.get(), 0U); }
+}
 
 TEST_CASE("flyable search: the planner answers ok exactly where the reference finds a path, not_flyable where none exists") {
   mpso::Xorshift32 rng(77U);
@@ -212,8 +225,9 @@ TEST_CASE("flyable search: a goal above a vertical shaft is proven not flyable b
   const mpso::Status st = g_planner.plan(g_grid, s, d, limited(l), 1U, &g_guide, g_fly.get());
   CHECK(st == mpso::Status::kNotFlyable);
   CHECK(std::string(mpso::status_name(st)) == "not_flyable");
-  // The pass reached only the cells above the slab: no state was expanded.
-  CHECK(g_planner.flyable_search().expanded() == 0U);
+  // The direct search gave up after its budget; then the pass reached only
+  // the cells above the slab, and no state was expanded after it.
+  CHECK(g_planner.flyable_search().expanded() == mpso::FlyableSearch<Grid>::kDirectExpansions);
   CHECK(g_planner.flyable_search().relaxed() <= static_cast<std::uint32_t>(kEdge * kEdge * 4));
   // Without the store the same search cannot prove it.
   CHECK(g_planner.plan(g_grid, s, d, limited(l), 1U, &g_guide) == mpso::Status::kFlyableUndecided);
@@ -313,7 +327,8 @@ TEST_CASE("flyable search: a pass stopped early on a wide map still gives the re
   // cell pruned after an early stop) exhausts every state: a proof still.
   using Wide = mpso::OccupancyGrid<64, 64, 4>;
   static Wide grid;
-  static mpso::FlyableScratch<1000000, 64 * 64 * 4> store;
+  static mpso::FlyableScratch<1000000, 64 * 64 * 4> wide_store;
+  static mpso::FlyableScratch<1000000, 64 * 64 * 4, 98, 4096, mpso::FlyableCosts::kCompact> compact_store;
   REQUIRE(grid.reset(64, 64, 4) == mpso::Status::kOk);
   std::vector<std::uint8_t> occ(64 * 64 * 4, 0);
   const auto put = [&](int x, int y, int z, bool on) {
@@ -331,9 +346,10 @@ TEST_CASE("flyable search: a pass stopped early on a wide map still gives the re
     mpso::Cell start, goal;
     bool stops_early;
   };
+  for (mpso::FlyableStore* store : {wide_store.get(), compact_store.get()})
   for (const Case& c : {Case{{30, 30, 1}, {38, 34, 2}, true}, Case{{34, 5, 1}, {54, 15, 1}, false}}) {
     mpso::FlyableSearch<Wide> search;
-    search.begin(grid, c.start, c.goal, limits, *store.get());
+    search.begin(grid, c.start, c.goal, limits, *store, 0U);  // the pass at once: it is what this checks
     while (search.step()) {
     }
     const mpso_ref::RefResult ref = mpso_ref::flyable_reference(occ, 64, 64, 4, {c.start.x, c.start.y, c.start.z},

@@ -77,6 +77,7 @@ struct FlyableNode {
   std::uint32_t parent;  // node number, kNoNode for the start
   std::uint32_t heap;    // position in the open heap, kNoNode once closed
   float g;               // cost from the start (the moves' lengths)
+  float h;               // the weighted estimate of the cost to the goal
   std::uint16_t heading; // primitive of the move that arrived, kNoHeading at the start
   std::uint16_t unused;
 };
@@ -96,6 +97,7 @@ constexpr std::uint16_t kNoSweep = 0xFFFFU;  // the pool was full: the move is w
 // Primitive vectors of [-4, 4]^3: the most a lattice can have (the 5x5x5
 // block has 98, the 7x7x7 290).
 constexpr std::uint32_t kMaxFlyablePrimitives = 578U;
+constexpr std::uint32_t kFlyablePrimitives5 = 98U;
 
 // Cells a move's segment touches, as offsets of the grid's bit index, for
 // all moves of a lattice: the 5x5x5 block's 98 touch 552, 160 moves of the
@@ -118,21 +120,30 @@ struct FlyableStore {
   std::uint32_t slot_mask;
   std::uint32_t used;    // nodes of the current (or last) search
   // The turn-free pass, for up to cell_capacity cells of the extent:
-  std::uint16_t* to_goal;   // a cell's cost to the goal in 1/16 cells, rounded down; 0xFFFF: out of reach
-  std::uint32_t* buckets;   // kFlyableBuckets bit planes of flyable_bucket_words(cell_capacity) words
+  // Either wide costs (2 bytes a cell, 1/16 cells, 0xFFFF: out of reach) or
+  // compact ones (1 byte and a settled bit a cell, FlyableSearch::relax_compact()).
+  std::uint16_t* to_goal;   // wide, or null
+  std::uint32_t* buckets;   // bucket_planes bit planes of flyable_plane_words(cell_capacity) words
   std::uint32_t cell_capacity;
+  std::uint8_t* to_goal8;   // compact, when to_goal is null
+  std::uint32_t* settled;   // compact: a bit plane of the cells the pass has settled
+  std::uint32_t bucket_planes;
 };
 
-// The turn-free pass keeps its open cells in 8 rotating bit planes, one per
-// whole cell of cost (a move costs 1 to 6.93 cells, so 8 planes never wrap
-// onto an open one).
-constexpr int kFlyableBuckets = 8;
-constexpr std::uint32_t flyable_bucket_words(std::uint32_t cells) { return (cells + 31U) / 32U; }
+// The turn-free pass keeps its open cells in rotating bit planes, one per
+// whole cell of cost: a lattice whose longest move costs M cells needs
+// floor(M) + 2 of them (5 for the 5x5x5 block, 8 for the 9x9x9).
+constexpr std::uint32_t flyable_plane_words(std::uint32_t cells) { return (cells + 31U) / 32U; }
+constexpr std::uint32_t flyable_bucket_planes(std::uint32_t primitives) {
+  return primitives <= kFlyablePrimitives5 ? 5U : 8U;
+}
+enum class FlyableCosts : std::uint8_t { kWide, kCompact };
 
 namespace flyable_detail {
+// A power of two with room for `nodes` at a load of 5/8.
 constexpr std::uint32_t slots_for(std::uint32_t nodes) {
   std::uint32_t s = 1U;
-  while (s < 2U * nodes) s *= 2U;
+  while (5ULL * s < 8ULL * nodes) s *= 2U;
   return s;
 }
 }  // namespace flyable_detail
@@ -142,7 +153,7 @@ constexpr std::uint32_t slots_for(std::uint32_t nodes) {
 // swept-cell offsets (constant-initialised: lands in .bss). Not to be
 // copied: the store points into it.
 template <std::uint32_t N, std::uint32_t Cells, std::uint32_t Primitives = kMaxFlyablePrimitives,
-          std::uint32_t Swept = kFlyableSweptCells>
+          std::uint32_t Swept = kFlyableSweptCells, FlyableCosts Costs = FlyableCosts::kWide>
 struct FlyableScratch {
   static_assert(N >= 1U && N <= (1U << 28), "FlyableScratch size out of range");
   static_assert(Primitives >= 1U && Primitives <= kMaxFlyablePrimitives && Swept >= 1U, "FlyableScratch tables");
@@ -153,13 +164,18 @@ struct FlyableScratch {
   FlyableNode nodes[N]{};
   std::uint32_t slots[kSlots]{};
   std::uint32_t heap[N]{};
-  std::uint16_t to_goal[Cells]{};
-  std::uint32_t buckets[kFlyableBuckets * flyable_bucket_words(Cells)]{};
+  static constexpr bool kCompact = Costs == FlyableCosts::kCompact;
+  static constexpr std::uint32_t kPlanes = kCompact ? flyable_bucket_planes(Primitives) : 8U;
+  std::uint16_t to_goal[kCompact ? 1U : Cells]{};
+  std::uint8_t to_goal8[kCompact ? Cells : 1U]{};
+  std::uint32_t settled[kCompact ? flyable_plane_words(Cells) : 1U]{};
+  std::uint32_t buckets[kPlanes * flyable_plane_words(Cells)]{};
   FlyableStore store{};
   FlyableStore* get() {
     if (store.nodes == nullptr)
       store = FlyableStore{primitives, swept, Primitives, Swept, nodes, slots, heap, N, kSlots - 1U, 0U,
-                           to_goal, buckets, Cells};
+                           kCompact ? nullptr : to_goal, buckets, Cells, kCompact ? to_goal8 : nullptr,
+                           kCompact ? settled : nullptr, kPlanes};
     return &store;
   }
 };
@@ -256,19 +272,34 @@ class FlyableSearch {
   static constexpr std::uint32_t kNoNode = 0xFFFFFFFFU;
   static constexpr std::uint16_t kNoHeading = 0xFFFFU;
   static constexpr float kWeight = 1.1F;       // on the distance to the goal: see the file comment
+  static constexpr std::uint32_t kDirectExpansions = 1024U;  // before the turn-free pass
 
   enum class State : std::uint8_t { kIdle, kToGoal, kSearching, kFound, kExhausted, kOverCapacity };
 
   // Starts a search from `start` to `goal` (clears the first 4,096 slots of
   // the state table and the extent's cells).
+  // `direct_expansions`: the direct search's budget (0: the pass at once).
   void begin(const Grid& grid, const Cell& start, const Cell& goal, const FlightLimits& limits,
-             FlyableStore& store) {
+             FlyableStore& store, std::uint32_t direct_expansions = kDirectExpansions) {
+    direct_budget_ = direct_expansions;
     grid_ = &grid;
     store_ = &store;
     limits_ = limits;
     extent_ = grid.extent();
     const bool fits = lattice_.build(limits, store.primitives, store.primitive_capacity);
     if (fits) sweep_moves();
+    // The lattice's steepest climb and descent, as (run / rise)^2.
+    climb_run2_ = -1.0F;  // no such move yet
+    descent_run2_ = -1.0F;
+    for (int j = 0; fits && j < lattice_.size(); ++j) {
+      const FlyablePrimitive& p = lattice_[j];
+      if (p.d[2] == 0) continue;
+      const float r = static_cast<float>(p.d[0] * p.d[0] + p.d[1] * p.d[1]) / static_cast<float>(p.d[2] * p.d[2]);
+      float& least = p.d[2] > 0 ? climb_run2_ : descent_run2_;
+      if (least < 0.0F || r < least) least = r;
+    }
+    if (climb_run2_ < 0.0F) climb_run2_ = 0.0F;  // the goal above is out of reach then anyway
+    if (descent_run2_ < 0.0F) descent_run2_ = 0.0F;
     start_ = start;
     goal_ = goal;
     start_cell_ = index_of(start);
@@ -281,23 +312,61 @@ class FlyableSearch {
     found_ = kNoNode;
     const std::uint32_t cells = static_cast<std::uint32_t>(extent_.x) * static_cast<std::uint32_t>(extent_.y) *
                                 static_cast<std::uint32_t>(extent_.z);
-    if (!fits || store.capacity < 1U || store.cell_capacity < cells) {
+    cells_ = cells;
+    if (!fits || store.capacity < 1U) {
       state_ = State::kOverCapacity;
       return;
     }
-    // The turn-free pass first: every cell's cost to the goal over the same
-    // moves without the turn limit, a lower bound on the real one.
-    for (std::uint32_t i = 0; i < cells; ++i) store.to_goal[i] = kUnreached;
-    bucket_words_ = flyable_bucket_words(cells);
-    for (std::uint32_t i = 0; i < kFlyableBuckets * bucket_words_; ++i) store.buckets[i] = 0U;
-    for (int i = 0; i < kFlyableBuckets; ++i) bucket_count_[i] = 0U;
+    // First the direct search: no pass, the straight-line estimate. Most
+    // routes are found in a few hundred expansions that way; the pass is
+    // paid only when it takes more (or the store is full).
+    direct_ = true;
+    pass_complete_ = false;
+    state_ = State::kSearching;
+    push(add(start_cell_, kNoHeading, kNoNode, 0.0F));
+  }
+
+  // The direct search took too long: start again with the turn-free pass.
+  void begin_pass() {
+    FlyableStore& store = *store_;
+    direct_ = false;
+    store.used = 0U;
+    heap_size_ = 0;
+    reset_table(store.slot_mask + 1U < kFirstTable ? store.slot_mask + 1U : kFirstTable);
+    const std::uint32_t cells = cells_;
+    planes_ = 2U + static_cast<std::uint32_t>(longest16_) / 16U;
+    if (store.cell_capacity < cells || store.bucket_planes < planes_) {
+      state_ = State::kOverCapacity;
+      return;
+    }
+    // The turn-free pass: every cell's cost to the goal over the same
+    // moves without the turn limit, a lower bound on the real one. The
+    // settled costs are kept in units of 2^shift_ / 16 cells, enough for
+    // 254 units to span the extent's X + Y + Z.
+    bucket_words_ = flyable_plane_words(cells);
+    compact_ = store.to_goal == nullptr;
+    if (!compact_) planes_ = 8U;  // a mask, not a division
+    for (std::uint32_t i = 0; i < planes_ * bucket_words_; ++i) store.buckets[i] = 0U;
+    if (compact_) {
+      for (std::uint32_t i = 0; i < bucket_words_; ++i) store.settled[i] = 0U;
+    } else {
+      for (std::uint32_t i = 0; i < cells; ++i) store.to_goal[i] = kUnreached;
+    }
+    for (std::uint32_t i = 0; i < kMaxPlanes; ++i) bucket_count_[i] = 0U;
+    const std::uint32_t span16 = 16U * static_cast<std::uint32_t>(extent_.x + extent_.y + extent_.z);
+    shift_ = 0;
+    while ((kCoarseMax << shift_) < span16) ++shift_;
     pending_ = 0;
     bucket_ = 0;
     scan_word_ = 0;
-    stop_bucket_ = kSaturated / 16U;  // until the start is settled
+    stop_bucket_ = kNoStop;  // until the start is settled
     pass_complete_ = false;
-    cap16_ = kUnreached;
-    store.to_goal[goal_cell_] = 0U;
+    cap16_ = kNoStop;
+    if (compact_) {
+      store.to_goal8[goal_cell_] = 0U;
+    } else {
+      store.to_goal[goal_cell_] = 0U;
+    }
     bucket_add(goal_cell_, 0U);
     state_ = State::kToGoal;
   }
@@ -313,6 +382,10 @@ class FlyableSearch {
     if (heap_size_ == 0U) {
       state_ = State::kExhausted;
       return false;
+    }
+    if (direct_ && expanded_ == direct_budget_) {
+      begin_pass();
+      return state_ == State::kToGoal;
     }
     const std::uint32_t current = pop();
     FlyableNode& node = store_->nodes[current];
@@ -334,7 +407,7 @@ class FlyableSearch {
       if (heading != kNoHeading && j != heading && limits_.turn_excess(in, lattice_.direction(j)) != 0.0F) continue;
       const float cost = g + lattice_.length(j);
       const std::uint32_t key = static_cast<std::uint32_t>(static_cast<std::int64_t>(node.cell) + p.cell_step);
-      if (pass_complete_ && store_->to_goal[key] == kUnreached) continue;  // the goal is out of reach from there
+      if (pass_complete_ && !is_settled(key)) continue;  // the goal is out of reach from there
       const std::uint32_t existing = find(key, static_cast<std::uint16_t>(j));
       if (existing != kNoNode) {
         FlyableNode& e = store_->nodes[existing];
@@ -347,6 +420,10 @@ class FlyableSearch {
       }
       if (!free_move(c_bit, c, next, j)) continue;
       if (store_->used == store_->capacity) {
+        if (direct_) {
+          begin_pass();
+          return state_ == State::kToGoal;
+        }
         state_ = State::kOverCapacity;
         return false;
       }
@@ -437,31 +514,68 @@ class FlyableSearch {
     std::uint32_t cells_[kSize]{};
   };
 
-  static constexpr std::uint16_t kUnreached = 0xFFFFU;
-  static constexpr std::uint16_t kSaturated = 0xFFFEU;  // 4095.9 cells or more
+  static constexpr std::uint32_t kNoStop = 0x0FFFFFFFU;
+  static constexpr std::uint16_t kUnreached = 0xFFFFU;  // wide costs
+  static constexpr std::uint16_t kSaturated = 0xFFFEU;  // wide: 4095.9 cells or more
+  static constexpr std::uint32_t kCoarseMax = 254U;  // a settled cost's largest unit count
+  static constexpr std::uint32_t kMaxPlanes = 8U;
 
   // A move's cost in 1/16 cells, rounded down (so sums stay lower bounds).
   static std::uint16_t sixteenths(float length) { return static_cast<std::uint16_t>(length * 16.0F); }
   // The turn-free cost, capped where the pass stopped early (every cell
   // cheaper than the cap is settled, every other costs at least the cap).
+  // In the direct search: the straight line to the goal, lengthened where
+  // the climb (descent) limit asks for more horizontal run than the line
+  // has (every move rises at most tan(limit) times its run).
   float heuristic(std::uint32_t cell) const {
-    const std::uint32_t v = store_->to_goal[cell];
-    return kWeight * (static_cast<float>(v < cap16_ ? v : cap16_) * (1.0F / 16.0F));
+    if (direct_) {
+      const Cell c = cell_of(cell);
+      const float dx = static_cast<float>(goal_.x - c.x);
+      const float dy = static_cast<float>(goal_.y - c.y);
+      const float dz = static_cast<float>(goal_.z - c.z);
+      const float run2 = dx * dx + dy * dy;
+      const float need2 = dz > 0.0F ? climb_run2_ * dz * dz : descent_run2_ * dz * dz;
+      return kWeight * std::sqrt((run2 > need2 ? run2 : need2) + dz * dz);
+    }
+    std::uint32_t v = cap16_;
+    if (!compact_) {
+      v = store_->to_goal[cell];
+    } else if (is_settled(cell)) {
+      v = static_cast<std::uint32_t>(store_->to_goal8[cell]) << shift_;
+    }
+    return kWeight * static_cast<float>(v < cap16_ ? v : cap16_) * (1.0F / 16.0F);
+  }
+  // Settled by the pass (after a complete pass: reaches the goal).
+  bool is_settled(std::uint32_t cell) const {
+    if (!compact_) return store_->to_goal[cell] != kUnreached && !is_open_wide(cell);
+    return ((store_->settled[cell / 32U] >> (cell % 32U)) & 1U) != 0U;
+  }
+  bool is_open_wide(std::uint32_t cell) const {
+    const std::uint32_t b = store_->to_goal[cell] / 16U;
+    return b >= bucket_ && ((plane(b)[cell / 32U] >> (cell % 32U)) & 1U) != 0U;
+  }
+  // A compact open cell's cost: its byte is the cost mod 256, and every
+  // open cost lies in [16 bucket_, 16 bucket_ + 16 + longest16_), less than
+  // 256 wide.
+  std::uint32_t open_cost(std::uint32_t cell) const {
+    const std::uint32_t base = 16U * bucket_;
+    return base + ((static_cast<std::uint32_t>(store_->to_goal8[cell]) - base) & 0xFFU);
   }
 
   // Bucket b of the turn-free pass holds the open cells whose cost is
-  // b cells (rounded down), in plane b mod 8.
+  // b cells (rounded down), in plane b mod planes_.
+  std::uint32_t plane_of(std::uint32_t b) const { return compact_ ? b % planes_ : b & 7U; }
   std::uint32_t* plane(std::uint32_t b) const {
-    return store_->buckets + static_cast<std::size_t>(b % kFlyableBuckets) * bucket_words_;
+    return store_->buckets + static_cast<std::size_t>(plane_of(b)) * bucket_words_;
   }
   void bucket_add(std::uint32_t cell, std::uint32_t b) {
     plane(b)[cell / 32U] |= 1U << (cell % 32U);
-    ++bucket_count_[b % kFlyableBuckets];
+    ++bucket_count_[plane_of(b)];
     ++pending_;
   }
   void bucket_remove(std::uint32_t cell, std::uint32_t b) {
     plane(b)[cell / 32U] &= ~(1U << (cell % 32U));
-    --bucket_count_[b % kFlyableBuckets];
+    --bucket_count_[plane_of(b)];
     --pending_;
   }
 
@@ -473,31 +587,26 @@ class FlyableSearch {
   // ends at once when the start cannot reach the goal even without the turn
   // limit.
   void relax_one() {
-    FlyableStore& st = *store_;
     std::uint32_t ci = kNoNode;
     while (ci == kNoNode) {
       if (pending_ == 0U || bucket_ > stop_bucket_) {
-        if (st.to_goal[start_cell_] == kUnreached) {
+        if (!is_settled(start_cell_)) {
           state_ = State::kExhausted;
           return;
         }
         pass_complete_ = pending_ == 0U;
-        cap16_ = pass_complete_ ? kUnreached : (stop_bucket_ + 1U) * 16U;
+        cap16_ = pass_complete_ ? kNoStop : (stop_bucket_ + 1U) * 16U;
         state_ = State::kSearching;
         push(add(start_cell_, kNoHeading, kNoNode, 0.0F));
         return;
       }
       std::uint32_t* words = plane(bucket_);
-      if (bucket_count_[bucket_ % kFlyableBuckets] == 0U) {
-        ++bucket_;  // this bucket is done (a saturated one may refill itself: see below)
+      if (bucket_count_[plane_of(bucket_)] == 0U) {
+        ++bucket_;  // this bucket is done: every move adds at least one cell, so no cell re-enters it
         scan_word_ = 0;
         continue;
       }
       while (scan_word_ < bucket_words_ && words[scan_word_] == 0U) ++scan_word_;
-      if (scan_word_ == bucket_words_) {
-        scan_word_ = 0;  // only the saturated bucket gains cells behind its scan
-        continue;
-      }
       const std::uint32_t w = words[scan_word_];
       std::uint32_t bit = 0;
       while (((w >> bit) & 1U) == 0U) ++bit;
@@ -510,11 +619,21 @@ class FlyableSearch {
     // left (its cells get the cap as their heuristic).
     if (ci == start_cell_) {
       const std::uint32_t stop = 2U * bucket_ + 8U;
-      stop_bucket_ = stop < kSaturated / 16U ? stop : kSaturated / 16U;
+      stop_bucket_ = compact_ || stop < kSaturated / 16U ? stop : kSaturated / 16U;
     }
+    if (compact_) {
+      relax_compact(ci);
+    } else {
+      relax_wide(ci);
+    }
+  }
+  // Wide costs: each cell's exact cost in 1/16 cells (saturating at 4095.9
+  // cells), 0xFFFF while out of reach.
+  void relax_wide(std::uint32_t ci) {
+    std::uint16_t* const to_goal = store_->to_goal;
     const Cell c = cell_of(ci);
     const std::int64_t c_bit = plane_bit(c);
-    const std::uint32_t here = st.to_goal[ci];
+    const std::uint32_t here = to_goal[ci];
     for (int j = 0; j < lattice_.size(); ++j) {
       const FlyablePrimitive& p = lattice_[j];
       const Cell prior{c.x - p.d[0], c.y - p.d[1], c.z - p.d[2]};
@@ -522,14 +641,55 @@ class FlyableSearch {
       const std::uint32_t bi = static_cast<std::uint32_t>(static_cast<std::int64_t>(ci) - p.cell_step);
       const std::uint32_t sum = here + p.cost16;
       const std::uint16_t cost = static_cast<std::uint16_t>(sum < kSaturated ? sum : kSaturated);
-      const std::uint16_t old = st.to_goal[bi];
+      const std::uint16_t old = to_goal[bi];
       if (!(cost < old)) continue;
       if (!free_move(c_bit - p.bit_step, prior, c, j)) continue;
       if (old != kUnreached) bucket_remove(bi, old / 16U);
-      st.to_goal[bi] = cost;
+      to_goal[bi] = cost;
       bucket_add(bi, cost / 16U);
     }
   }
+  // Compact costs, one byte a cell: an open cell's byte is its cost mod 256
+  // (open_cost()), a settled one's (settled plane) its cost in units of
+  // 2^shift_ / 16 cells rounded down, at most kCoarseMax: the heuristic
+  // loses some resolution, never its lower bound.
+  void relax_compact(std::uint32_t ci) {
+    const Cell c = cell_of(ci);
+    const std::int64_t c_bit = plane_bit(c);
+    const std::uint32_t here = open_cost(ci);
+    std::uint8_t* const to_goal = store_->to_goal8;
+    const std::uint32_t* const settled = store_->settled;
+    settled_set(ci);
+    const std::uint32_t coarse = here >> shift_;
+    to_goal[ci] = static_cast<std::uint8_t>(coarse < kCoarseMax ? coarse : kCoarseMax);
+    // Locals, not members, in the loop: its byte stores may alias anything.
+    const std::uint32_t base = 16U * bucket_;
+    const std::uint32_t* open_planes[16];  // bucket bucket_ + k's plane: every open cost's bucket is in there
+    for (std::uint32_t k = 0; k < 16U; ++k) open_planes[k] = plane(bucket_ + k);
+    const Cell ext = extent_;
+    const int reach = lattice_.half();
+    const bool interior = c.x >= reach && c.y >= reach && c.z >= reach && c.x < ext.x - reach &&
+                          c.y < ext.y - reach && c.z < ext.z - reach;
+    const int moves = lattice_.size();
+    for (int j = 0; j < moves; ++j) {
+      const FlyablePrimitive& p = lattice_[j];
+      const Cell prior{c.x - p.d[0], c.y - p.d[1], c.z - p.d[2]};
+      if (!interior && !(prior.x >= 0 && prior.y >= 0 && prior.z >= 0 && prior.x < ext.x && prior.y < ext.y &&
+                         prior.z < ext.z))
+        continue;
+      const std::uint32_t bi = static_cast<std::uint32_t>(static_cast<std::int64_t>(ci) - p.cell_step);
+      if (((settled[bi / 32U] >> (bi % 32U)) & 1U) != 0U) continue;  // cheaper already: every open cost is at least here's
+      const std::uint32_t cost = here + p.cost16;
+      const std::uint32_t old = base + ((static_cast<std::uint32_t>(to_goal[bi]) - base) & 0xFFU);
+      const bool open = ((open_planes[(old / 16U - bucket_) % 16U][bi / 32U] >> (bi % 32U)) & 1U) != 0U;
+      if (open && !(cost < old)) continue;
+      if (!free_move(c_bit - p.bit_step, prior, c, j)) continue;
+      if (open) bucket_remove(bi, old / 16U);
+      to_goal[bi] = static_cast<std::uint8_t>(cost & 0xFFU);
+      bucket_add(bi, cost / 16U);
+    }
+  }
+  void settled_set(std::uint32_t cell) { store_->settled[cell / 32U] |= 1U << (cell % 32U); }
   bool inside(const Cell& c) const {
     return c.x >= 0 && c.y >= 0 && c.z >= 0 && c.x < extent_.x && c.y < extent_.y && c.z < extent_.z;
   }
@@ -576,9 +736,11 @@ class FlyableSearch {
   // the grid's plane: (2 |dx| + 3)(2 |dy| + 3)(2 |dz| + 3) walks each, once
   // per search. Offsets past the pool's room leave that move to the walk.
   void sweep_moves() {
+    longest16_ = 0;
     for (int j = 0; j < lattice_.size(); ++j) {
       FlyablePrimitive& p = store_->primitives[j];
       p.cost16 = sixteenths(lattice_.length(j));
+      if (p.cost16 > longest16_) longest16_ = p.cost16;
       p.cell_step = p.d[0] + extent_.x * (p.d[1] + extent_.y * p.d[2]);
       p.bit_step = 0;
       p.count = kNoSweep;
@@ -639,7 +801,7 @@ class FlyableSearch {
 
   // --- the state table: open addressing on (cell, heading) -----------------
   // The table holds table_mask_ + 1 slots of the store's, doubled (and
-  // every state re-entered) when half full: each state is entered at most
+  // every state re-entered) when 5/8 full: each state is entered at most
   // log2(capacity / 4096) + 1 times, each doubling clears its new table.
   std::uint32_t slot_of(std::uint32_t cell, std::uint16_t heading) const {
     std::uint32_t h = cell * 0x9E3779B1U ^ (static_cast<std::uint32_t>(heading) * 0x85EBCA77U);
@@ -666,13 +828,15 @@ class FlyableSearch {
     for (std::uint32_t i = 0; i < store_->used; ++i) enter(i);
   }
   std::uint32_t add(std::uint32_t cell, std::uint16_t heading, std::uint32_t parent, float g) {
-    if (2U * (store_->used + 1U) > table_mask_ + 1U && table_mask_ < store_->slot_mask) reset_table(2U * (table_mask_ + 1U));
+    if (8ULL * (store_->used + 1U) > 5ULL * (table_mask_ + 1U) && table_mask_ < store_->slot_mask)
+      reset_table(2U * (table_mask_ + 1U));
     const std::uint32_t number = store_->used++;
     FlyableNode& n = store_->nodes[number];
     n.cell = cell;
     n.heading = heading;
     n.parent = parent;
     n.g = g;
+    n.h = heuristic(cell);
     n.heap = kNoNode;
     n.unused = 0U;
     enter(number);
@@ -683,8 +847,8 @@ class FlyableSearch {
   bool heap_less(std::uint32_t a, std::uint32_t b) const {
     const FlyableNode& x = store_->nodes[a];
     const FlyableNode& y = store_->nodes[b];
-    const float fx = x.g + heuristic(x.cell);
-    const float fy = y.g + heuristic(y.cell);
+    const float fx = x.g + x.h;
+    const float fy = y.g + y.h;
     if (fx != fy) return fx < fy;
     if (x.g != y.g) return x.g > y.g;
     return a < b;
@@ -744,8 +908,17 @@ class FlyableSearch {
   std::uint32_t stop_bucket_ = 0;  // the pass ends after this bucket (set when the start is settled)
   std::uint32_t cap16_ = 0;        // the heuristic's cap, in 1/16 cells
   bool pass_complete_ = false;     // the pass reached every cell that reaches the goal
+  bool direct_ = false;            // the direct search (no pass) is on
+  std::uint32_t direct_budget_ = 0;  // its expansions
+  bool compact_ = false;           // the store's costs are compact (FlyableCosts)
+  std::uint32_t cells_ = 0;        // of the extent
+  float climb_run2_ = 0.0F;        // (run / rise)^2 of the steepest climb allowed, 0: none
+  float descent_run2_ = 0.0F;
   std::uint32_t bucket_words_ = 0;
-  std::uint32_t bucket_count_[kFlyableBuckets] = {};
+  std::uint32_t planes_ = 0;        // bucket planes this lattice needs
+  std::uint32_t shift_ = 0;         // a settled cost's unit: 2^shift_ / 16 cells
+  std::uint32_t longest16_ = 0;     // the longest move, in 1/16 cells
+  std::uint32_t bucket_count_[kMaxPlanes] = {};
   std::uint32_t pending_ = 0;  // open cells in all buckets
   std::uint32_t expanded_ = 0;
   std::uint32_t found_ = 0;  // meaningful once found(); zero bits, so a static planner stays in .bss

@@ -84,8 +84,8 @@ struct Workspace {
 };
 
 // The flight-limit lattice's store (flyable_search.hpp), one for every
-// capacity: kFlyableNodes states (32 bytes each) and kFlyableCells cells (3
-// bytes each), from calloc on the first plan with limits, so the pages a
+// capacity: kFlyableNodes states (36 bytes each) and kFlyableCells cells
+// (wide costs: 3 bytes each), from calloc on the first plan with limits, so the pages a
 // search does not touch cost nothing and a plan without limits never asks
 // for them. Null when the memory is refused.
 constexpr std::uint32_t kFlyableNodes = 1U << 22;
@@ -94,7 +94,8 @@ inline mpso::FlyableStore* flyable_store() {
   static mpso::FlyableStore store{};
   if (store.nodes == nullptr) {
     constexpr std::uint32_t slots = mpso::flyable_detail::slots_for(kFlyableNodes);
-    constexpr std::uint32_t bucket_words = mpso::kFlyableBuckets * mpso::flyable_bucket_words(kFlyableCells);
+    constexpr std::uint32_t planes = 8U;  // wide costs
+    constexpr std::uint32_t plane_words = mpso::flyable_plane_words(kFlyableCells);
     // calloc: its untouched pages cost nothing; the store lives as long as the process.
     // NOLINTBEGIN(cppcoreguidelines-no-malloc,cppcoreguidelines-owning-memory)
     void* primitives = std::calloc(mpso::kMaxFlyablePrimitives, sizeof(mpso::FlyablePrimitive));
@@ -103,7 +104,7 @@ inline mpso::FlyableStore* flyable_store() {
     void* slot = std::calloc(slots, sizeof(std::uint32_t));
     void* heap = std::calloc(kFlyableNodes, sizeof(std::uint32_t));
     void* to_goal = std::calloc(kFlyableCells, sizeof(std::uint16_t));
-    void* buckets = std::calloc(bucket_words, sizeof(std::uint32_t));
+    void* buckets = std::calloc(static_cast<std::size_t>(planes) * plane_words, sizeof(std::uint32_t));
     if (primitives == nullptr || swept == nullptr || nodes == nullptr || slot == nullptr || heap == nullptr ||
         to_goal == nullptr || buckets == nullptr) {
       for (void* p : {primitives, swept, nodes, slot, heap, to_goal, buckets}) std::free(p);
@@ -122,7 +123,10 @@ inline mpso::FlyableStore* flyable_store() {
                                0U,
                                static_cast<std::uint16_t*>(to_goal),
                                static_cast<std::uint32_t*>(buckets),
-                               kFlyableCells};
+                               kFlyableCells,
+                               nullptr,
+                               nullptr,
+                               planes};
   }
   return &store;
 }
