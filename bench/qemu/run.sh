@@ -166,7 +166,7 @@ done
     echo
     echo "## With flight limits (Cortex-M4F, tuned-limits: 40/30/75, guide scratch and lattice store lent)"
     echo
-    echo 'The lattice store holds 1,280 states, the 25^3 grid'"'"'s cells and the 5x5x5 block'"'"'s moves (`FlyableScratch<1280, 15625, 98, 1024>`).'
+    echo 'The lattice store holds 640 states, the 25^3 grid'"'"'s cells in compact costs and the 5x5x5 block'"'"'s moves (`FlyableScratch<640, 15625, 98, 640, FlyableCosts::kCompact>`).'
     echo
     awk '
       /^bench-sizes/ { for (i = 2; i <= NF; ++i) { split($i, kv, "="); s[kv[1]] = kv[2] } }

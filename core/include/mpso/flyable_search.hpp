@@ -32,32 +32,44 @@
 // expands every state reachable from the start: then no path along the
 // lattice within the limits exists (exhausted()).
 //
-// The search's heuristic is the exact cost to the goal without the turn
-// limit, from a turn-free pass over cells first (Dial's algorithm with
-// buckets of one cell, costs in 1/16 cells rounded down, so it never
-// overestimates); a cell from which even that pass cannot reach the goal is
-// never entered, and a start it cannot reach ends the search at once,
-// proven (the vertical shaft: no state is expanded).
+// Two phases. First the direct search: A* on the straight line to the goal
+// (lengthened where the climb or descent limit asks for more run than the
+// line has), at most kDirectExpansions (1,024) expansions or until the store
+// is full; in open worlds (floating slabs, most short routes) it finds the
+// route for a fraction of a pass's cost. Then, if it did not end, the search
+// starts over on the exact cost to the goal without the turn limit, from a
+// turn-free pass over cells (Dial's algorithm with buckets of one cell,
+// costs in 1/16 cells rounded down, so it never overestimates); a cell from
+// which even that pass cannot reach the goal is never entered, and a start
+// it cannot reach ends the search at once, proven (the vertical shaft: no
+// state is expanded after the direct search's budget). Exhaustion in either
+// phase is a proof.
 //
-// Memory: the caller's FlyableStore, any capacity: per state (node) 20
-// bytes, two hash slots (8 bytes) and a heap entry (4 bytes), 32 bytes; per
-// cell of the extent 2 bytes of cost and 8 bucket bits, 3 bytes; a table of
-// 16 bytes per primitive and 4 per swept cell (FlyableScratch<N, Cells,
-// Primitives, Swept> holds them statically: at 25^3 with 1,280 states, 98
-// primitives and 1,024 swept cells, 100,112 bytes). A search that needs more
-// states, cells or primitives than the store holds ends over_capacity(): not
-// a proof.
+// Memory: the caller's FlyableStore, any capacity: per state (node) 24
+// bytes, hash slots at a load of 5/8 (6.4 bytes) and a heap entry (4
+// bytes), some 35 bytes; per cell of the extent either wide costs (2 bytes
+// and 8 bucket bits: 3 bytes, the host's) or compact ones (1 byte, a
+// settled bit and 5 bucket bits for the 5x5x5 block, 8 for finer ones: 1.75
+// bytes, FlyableCosts::kCompact, for small targets: the byte keeps an open
+// cell's cost mod 256 and a settled cell's in units of 2^s / 16 cells, s
+// from the extent, so the heuristic is coarser, still a lower bound); a
+// table of 20 bytes per primitive and 4 per swept cell. FlyableScratch<N,
+// Cells, Primitives, Swept, Costs> holds them statically: the Cortex-M4F's
+// <640, 25^3, 98, 640, kCompact> is 53,9xx bytes. A search that needs more
+// states, cells, bucket planes or primitives than the store holds ends
+// over_capacity(): not a proof.
 //
 // Work: begin() walks each primitive's box once against a one-cell probe
-// (sweep_moves()). One step() relaxes one cell of the turn-free pass (at most
-// H moves, H <= 578 primitives, each a few bit tests of its swept cells, plus
-// a scan of at most one bucket plane, C / 32 words for C cells) or expands
-// one state (at most H moves, each a turn test, the swept cells' bit tests
-// and a hash probe, plus a heap update of log2(N) swaps). A whole search: at
-// most C cell steps, plus C / 32 words per bucket of the pass (one bucket per
-// cell of the longest cost), plus N expansions. route() then costs at most
-// L * 32 segment walks of at most the route's length each (L the lattice
-// route's moves).
+// (sweep_moves()). One step() expands one state (at most H moves, H <= 578
+// primitives, each a turn test, the swept cells' bit tests and a hash probe,
+// plus a heap update of log2(N) swaps), or relaxes one cell of the
+// turn-free pass (at most H moves, each a few bit tests of its swept cells,
+// plus a scan of at most one bucket plane, C / 32 words for C cells); the
+// switch to the pass clears the table's first 4,096 slots and the pass's
+// planes. A whole search: at most kDirectExpansions + N expansions, C cell
+// steps and C / 32 words per bucket of the pass (one bucket per cell of the
+// longest cost). route() then costs at most L * 32 segment walks of at most
+// the route's length each (L the lattice route's moves).
 #pragma once
 
 #include <cmath>
