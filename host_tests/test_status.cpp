@@ -25,8 +25,10 @@ TEST_CASE("every status has its own message and name") {
   CHECK(std::strcmp(mpso::status_name(static_cast<mpso::Status>(mpso::kStatusCount)), "unknown") == 0);
   // The last one added keeps the numbers of the others (the C API's enum mirrors them).
   CHECK(static_cast<int>(mpso::Status::kGridChanged) == 14);
-  CHECK(static_cast<int>(mpso::Status::kFlyableUndecided) == mpso::kStatusCount - 1);
+  CHECK(static_cast<int>(mpso::Status::kFlyableUndecided) == 15);
   CHECK(std::strcmp(mpso::status_name(mpso::Status::kFlyableUndecided), "flyable_undecided") == 0);
+  CHECK(static_cast<int>(mpso::Status::kNoEarlierSearch) == mpso::kStatusCount - 1);
+  CHECK(std::strcmp(mpso::status_name(mpso::Status::kNoEarlierSearch), "no_earlier_search") == 0);
   CHECK(static_cast<int>(mpso::Status::kNotFlyable) == 13);
   CHECK(std::strcmp(mpso::status_name(mpso::Status::kGridChanged), "grid_changed") == 0);
 }

@@ -22,6 +22,10 @@ static_assert(static_cast<int>(MPSO_GRID_CHANGED) == static_cast<int>(mpso::Stat
 static_assert(static_cast<int>(MPSO_FLYABLE_UNDECIDED) == static_cast<int>(mpso::Status::kFlyableUndecided),
               "status values");
 static_assert(static_cast<int>(MPSO_NOT_STARTED) == static_cast<int>(mpso::Status::kNotStarted), "status values");
+static_assert(static_cast<int>(MPSO_NO_EARLIER_SEARCH) == static_cast<int>(mpso::Status::kNoEarlierSearch),
+              "status values");
+static_assert(static_cast<int>(MPSO_STOP_PATH_STILL_FREE) == static_cast<int>(mpso::StopReason::kPathStillFree),
+              "stop reason values");
 static_assert(static_cast<int>(MPSO_STOP_PROVEN_NOT_FLYABLE) == static_cast<int>(mpso::StopReason::kProvenNotFlyable),
               "stop reason values");
 static_assert(static_cast<int>(MPSO_STOP_PROVEN_UNREACHABLE) == static_cast<int>(mpso::StopReason::kProvenUnreachable),
@@ -212,6 +216,20 @@ mpso_status mpso_step(mpso_instance* inst, uint32_t budget, mpso_progress* progr
 mpso_status mpso_plan(mpso_instance* inst, mpso_cell start, mpso_cell goal, const mpso_params* params,
                       uint32_t seed, mpso_progress* progress) {
   mpso_status s = mpso_start(inst, start, goal, params, seed);
+  if (s != MPSO_OK) return s;
+  do {
+    s = mpso_step(inst, UINT32_MAX, progress);
+  } while (s == MPSO_RUNNING);
+  return s;
+}
+
+mpso_status mpso_replan_start(mpso_instance* inst, mpso_cell from, uint32_t seed) {
+  if (inst == nullptr) return MPSO_INVALID_PARAMETER;
+  return to_c(inst->planner.replan_start(inst->grid, to_core(from), seed));
+}
+
+mpso_status mpso_replan(mpso_instance* inst, mpso_cell from, uint32_t seed, mpso_progress* progress) {
+  mpso_status s = mpso_replan_start(inst, from, seed);
   if (s != MPSO_OK) return s;
   do {
     s = mpso_step(inst, UINT32_MAX, progress);

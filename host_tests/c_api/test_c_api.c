@@ -38,7 +38,9 @@ static void test_instances_and_messages(void) {
   }
   CHECK(strcmp(mpso_status_name(MPSO_OK), "ok") == 0);
   CHECK(strcmp(mpso_status_name(MPSO_GRID_CHANGED), "grid_changed") == 0);
-  CHECK(MPSO_GRID_CHANGED == 14 && MPSO_FLYABLE_UNDECIDED == 15 && MPSO_STATUS_COUNT == 16); /* appended: every other value kept */
+  CHECK(MPSO_GRID_CHANGED == 14 && MPSO_FLYABLE_UNDECIDED == 15 && MPSO_NO_EARLIER_SEARCH == 16 &&
+        MPSO_STATUS_COUNT == 17); /* appended: every other value kept */
+  CHECK(strcmp(mpso_status_name(MPSO_NO_EARLIER_SEARCH), "no_earlier_search") == 0);
   CHECK(strcmp(mpso_status_name(MPSO_FLYABLE_UNDECIDED), "flyable_undecided") == 0);
   /* Any int: no cast to mpso_status (undefined for C++ callers out of range). */
   const int not_status[] = {-1, -256, INT_MIN, MPSO_STATUS_COUNT, 255, 256, 256 + MPSO_GRID_CHANGED, INT_MAX};
@@ -356,6 +358,70 @@ static void test_flight_limits(void) {
   CHECK(mpso_plan(p, low, high, &params, 1, &pr) == MPSO_INVALID_PARAMETER);
 }
 
+/* Every point of the path in a free cell, the first at `from`'s centre. */
+static int path_starts_free(mpso_instance* p, mpso_cell from) {
+  const int n = mpso_best_point_count(p);
+  mpso_point a;
+  if (n < 2 || mpso_best_point(p, 0, &a) != MPSO_OK) return 0;
+  if (a.x != (float)from.x || a.y != (float)from.y || a.z != (float)from.z) return 0;
+  for (int i = 0; i < n; ++i) {
+    mpso_point q;
+    if (mpso_best_point(p, i, &q) != MPSO_OK) return 0;
+    const mpso_cell c = {(int32_t)(q.x + 0.5F), (int32_t)(q.y + 0.5F), (int32_t)(q.z + 0.5F)};
+    if (mpso_grid_blocked(p, c)) return 0;
+  }
+  return 1;
+}
+
+static void test_replan(void) {
+  mpso_instance* p = mpso_get_instance(1);
+  mpso_progress pr;
+  mpso_params params;
+  mpso_params_tuned(&params);
+  const mpso_cell s = {2, 12, 3};
+  const mpso_cell g = {22, 12, 3};
+  const mpso_cell from = {5, 12, 3};
+  const mpso_cell outside = {-1, 0, 0};
+  CHECK(mpso_grid_reset(p, 25, 25, 25) == MPSO_OK);
+  /* A refused start leaves nothing to replan from. */
+  CHECK(mpso_start(p, s, s, &params, 1) == MPSO_START_EQUALS_GOAL);
+  CHECK(mpso_replan(p, from, 1, &pr) == MPSO_NO_EARLIER_SEARCH);
+  CHECK(mpso_best_point_count(p) == 0);
+  CHECK(strcmp(mpso_status_message(MPSO_NO_EARLIER_SEARCH), "unknown status") != 0);
+  /* A wall with a window between start and goal. */
+  const mpso_box wall = {{11, 0, 0}, {12, 24, 24}};
+  const mpso_box window = {{11, 10, 2}, {12, 14, 6}};
+  CHECK(mpso_grid_fill_box(p, &wall, 1) == MPSO_OK);
+  CHECK(mpso_grid_fill_box(p, &window, 0) == MPSO_OK);
+  CHECK(mpso_plan(p, s, g, &params, 1, &pr) == MPSO_OK);
+  /* B: a box far from the path keeps the path ahead. */
+  const mpso_box far_box = {{20, 20, 20}, {22, 22, 22}};
+  CHECK(mpso_grid_fill_box(p, &far_box, 1) == MPSO_OK);
+  CHECK(mpso_replan(p, from, 2, &pr) == MPSO_OK);
+  CHECK(pr.stop_reason == MPSO_STOP_PATH_STILL_FREE && pr.evaluations <= 2U);
+  CHECK(path_starts_free(p, from));
+  /* A: a box across the path before the goal: a detour, stepped. */
+  const mpso_box cut = {{16, 9, 0}, {18, 15, 6}};
+  CHECK(mpso_grid_fill_box(p, &cut, 1) == MPSO_OK);
+  CHECK(mpso_replan_start(p, from, 3) == MPSO_OK);
+  mpso_status st = MPSO_RUNNING;
+  for (int i = 0; i < 100000 && st == MPSO_RUNNING; ++i) st = mpso_step(p, 7, &pr);
+  CHECK(st == MPSO_OK && pr.blocked_cells == 0U && pr.stop_reason != MPSO_STOP_PATH_STILL_FREE);
+  CHECK(path_starts_free(p, from));
+  /* Refusals: no path exposed after them. */
+  CHECK(mpso_replan(p, outside, 1, &pr) == MPSO_START_OUTSIDE_GRID);
+  CHECK(mpso_best_point_count(p) == 0);
+  CHECK(mpso_plan(p, s, g, &params, 1, &pr) == MPSO_OK);
+  CHECK(mpso_grid_set(p, from, 1) == MPSO_OK);
+  CHECK(mpso_replan(p, from, 1, &pr) == MPSO_START_BLOCKED);
+  CHECK(mpso_grid_set(p, from, 0) == MPSO_OK);
+  CHECK(mpso_plan(p, s, g, &params, 1, &pr) == MPSO_OK);
+  CHECK(mpso_grid_set(p, g, 1) == MPSO_OK);
+  CHECK(mpso_replan(p, from, 1, &pr) == MPSO_GOAL_BLOCKED);
+  CHECK(mpso_best_point_count(p) == 0);
+  CHECK(mpso_replan(NULL, from, 1, &pr) == MPSO_INVALID_PARAMETER);
+}
+
 int main(void) {
   platform_setup();
   test_version();
@@ -366,6 +432,7 @@ int main(void) {
   test_unreachable();
   test_wall_with_window();
   test_flight_limits();
+  test_replan();
   platform_write("c_api: ");
   print_u64(g_checks);
   platform_write(" checks, ");

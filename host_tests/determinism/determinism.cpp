@@ -158,6 +158,9 @@ constexpr Preset kPresets[] = {
 };
 constexpr std::uint32_t kSeeds[] = {1U, 7U, 0xC0FFEEU};
 
+std::uint64_t report(const char* kind, const char* world, const char* preset, std::uint32_t seed,
+                     std::uint32_t budget, mpso::Status s);
+
 std::uint64_t run_case(const World& w, const Preset& p, std::uint32_t seed, std::uint32_t budget) {
   // Incremental stepping with a small budget must give what one call gives.
   // A search has far fewer units of work than kMaxStepCalls (200 iterations
@@ -174,6 +177,13 @@ std::uint64_t run_case(const World& w, const Preset& p, std::uint32_t seed, std:
       s = g_planner.step(budget);
     }
   }
+  return report("case", w.name, p.name, seed, budget, s);
+}
+
+// Prints one case's line and returns its fingerprint: the status, the
+// progress and every point of the best path, bit for bit.
+std::uint64_t report(const char* kind, const char* world, const char* preset, std::uint32_t seed,
+                     std::uint32_t budget, mpso::Status s) {
   const mpso::Progress pr = g_planner.progress();
   Fnv f;
   f.u32(static_cast<std::uint32_t>(s));
@@ -191,10 +201,11 @@ std::uint64_t run_case(const World& w, const Preset& p, std::uint32_t seed, std:
     f.f32(q.y());
     f.f32(q.z());
   }
-  print("case ");
-  print(w.name);
+  print(kind);
   print(" ");
-  print(p.name);
+  print(world);
+  print(" ");
+  print(preset);
   print_kv("seed", seed);
   print_kv("budget", budget);
   print(" status=");
@@ -209,6 +220,33 @@ std::uint64_t run_case(const World& w, const Preset& p, std::uint32_t seed, std:
   print_hex64(f.h);
   print("\n");
   return f.h;
+}
+
+// After a plan of the world (the guide scratch lent), the vehicle at 30 %
+// of the path: a 7x7x7 box centred on the path at 55 % ("cut": a detour)
+// or a 3x3x3 box in the grid's far corner from the path's middle ("far":
+// the path ahead kept), then the replan, stepped with the budget.
+std::uint64_t run_replan(const World& w, bool cut, std::uint32_t seed, std::uint32_t budget) {
+  w.build(g_grid);
+  const mpso::Params params = mpso::tuned_preset();
+  mpso::Status s = g_planner.plan(g_grid, w.start, w.goal, params, 1U, &g_scratch);
+  mpso::Vec3 pts[Planner::kMaxPathPoints];
+  const int n = mpso::best_points(g_planner, pts, Planner::kMaxPathPoints);
+  const mpso::Cell from = mpso::cell_at(mpso::point_along(pts, n, 0.3F));
+  const mpso::Cell c = mpso::cell_at(mpso::point_along(pts, n, cut ? 0.55F : 0.5F));
+  const mpso::Cell e = g_grid.extent();
+  const mpso::Cell far{c.x < e.x / 2 ? e.x - 3 : 0, c.y < e.y / 2 ? e.y - 3 : 0, c.z < e.z / 2 ? e.z - 3 : 0};
+  if (cut) {
+    g_grid.fill_box(mpso::CellBox{{c.x - 3, c.y - 3, c.z - 3}, {c.x + 3, c.y + 3, c.z + 3}});
+  } else {
+    g_grid.fill_box(mpso::CellBox{far, {far.x + 2, far.y + 2, far.z + 2}});
+  }
+  if (s == mpso::Status::kOk) s = g_planner.replan_start(g_grid, from, seed);
+  for (std::uint32_t calls = 0; s == mpso::Status::kRunning || (calls == 0U && s == mpso::Status::kOk); ++calls) {
+    s = g_planner.step(budget);
+    if (calls > 100000U) break;
+  }
+  return report("replan", w.name, cut ? "cut" : "far", seed, budget, s);
 }
 
 }  // namespace
@@ -234,6 +272,18 @@ int main(int argc, char** argv) {
         const std::uint32_t budget = (seed & 1U) != 0U ? UINT32_MAX : 13U;
         const bool first = &w == &kWorlds[0] && &p == &kPresets[0] && seed == kSeeds[0];
         const std::uint64_t h = run_case(w, p, perturb && first ? seed + 1U : seed, budget);
+        all.u32(static_cast<std::uint32_t>(h));
+        all.u32(static_cast<std::uint32_t>(h >> 32U));
+        ++cases;
+      }
+    }
+  }
+  // Replanning: paper-env2 and the random boxes, a cut and a far change.
+  for (const World& w : {kWorlds[1], kWorlds[4]}) {
+    for (bool cut : {true, false}) {
+      for (std::uint32_t seed : kSeeds) {
+        const std::uint32_t budget = (seed & 1U) != 0U ? UINT32_MAX : 13U;
+        const std::uint64_t h = run_replan(w, cut, seed, budget);
         all.u32(static_cast<std::uint32_t>(h));
         all.u32(static_cast<std::uint32_t>(h >> 32U));
         ++cases;

@@ -367,6 +367,10 @@ TEST_CASE("every status value has a message, a name, and a call that produces it
   s = pl.step(1U);
   saw(s);
   CHECK(s == Status::kGridChanged);
+  // A replan on a planner that never planned.
+  static OddPlanner fresh;
+  saw(fresh.replan_start(g_odd, {0, 0, 0}, 1U));
+  CHECK(fresh.status() == Status::kNotStarted);
   for (unsigned i = 0; i < mpso::kStatusCount; ++i) {
     CAPTURE(mpso::status_name(static_cast<Status>(i)));
     CHECK(produced[i]);

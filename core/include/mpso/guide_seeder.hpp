@@ -37,6 +37,7 @@ class GuideSeeder {
   }
 
   bool available() const { return scratch_ != nullptr; }
+  Scratch* scratch() const { return scratch_; }
   bool tried() const { return tried_; }
   int pass() const { return pass_; }
 

@@ -37,6 +37,7 @@
 #include "mpso/params.hpp"
 #include "mpso/path_cost.hpp"
 #include "mpso/path_evaluator.hpp"
+#include "mpso/replan_path.hpp"
 #include "mpso/segment.hpp"
 #include "mpso/status.hpp"
 #include "mpso/stop_reason.hpp"
@@ -90,6 +91,123 @@ class Planner {
   // must stay valid until the search ends.
   Status start(const Grid& grid, const Cell& start_cell, const Cell& goal_cell, const Params& params,
                std::uint32_t seed, Scratch* scratch = nullptr, FlyableStore* fly = nullptr) {
+    const Status s = setup(grid, start_cell, goal_cell, params, seed, scratch, fly);
+    if (s != Status::kOk) return s;
+    replan_ = Replan::kNone;
+    if (guide_.available() && params_.guide_first) {
+      guide_.begin(eval_.grid(), goal_cell_, 0);
+      phase_ = Phase::kGuide;
+    } else {
+      begin_flyable();
+    }
+    return Status::kOk;
+  }
+
+  // Plans again, to the last search's goal from the cell `from` (where the
+  // vehicle is now), on `grid` as it is now (the grid the last search
+  // planned on, edited since), with the last search's params, scratch and
+  // store; then step() as after start(). Cheapest first:
+  //  - the last path ahead of `from` (from `from` to the next waypoint of
+  //    the segment nearest it, then on) is still free and within the limits:
+  //    it is the answer, at once (stop reason kPathStillFree; the cost of one
+  //    evaluation of that path, whatever the grid's size);
+  //  - an obstacle cuts it: a detour from the last free point before the cut
+  //    to the first point after it from which the path is free to the goal
+  //    (a 26-move guide wave from that point, which grows only as far as the
+  //    point before the cut), spliced in and refined like the lattice's
+  //    route (up to max_iterations, the error factor as usual);
+  //  - that finds no flyable path (no scratch, the detour needs more than
+  //    MaxWaypoints, the refinement ends infeasible, flight limits broken):
+  //    a full plan from `from`, as start() would (replan_kind() kWidened).
+  // A wave that cannot reach the point before the cut proves the goal
+  // unreachable. Refused: kNoEarlierSearch (no search since the planner
+  // was built, or the last start or replan was refused), or what start()
+  // refuses for `from` and the goal (outside, blocked, the same cell); a
+  // refused replan leaves no path behind.
+  Status replan_start(const Grid& grid, const Cell& from, std::uint32_t seed) {
+    if (phase_ == Phase::kIdle || !have_gbest_) return refuse(Status::kNoEarlierSearch);
+    const Status valid = validate(grid, from, goal_cell_, params_);
+    if (valid != Status::kOk) return refuse(valid);
+    // The last path, then the part of it still ahead of the vehicle.
+    Vec3 points[static_cast<std::size_t>(MaxWaypoints) + 2U];
+    int count = 0;
+    points[count++] = eval_.start();
+    for (int i = 0; i < waypoints(); ++i) points[count++] = gbest_.col(i);
+    points[count++] = eval_.goal();
+    const Vec3 here = cell_centre(from);
+    const int seg = nearest_segment(points, count, here);
+    // From the vehicle's cell centre straight to the next waypoint, then on;
+    // if that is not free, back onto the path first (the point of it nearest
+    // the centre, on the waypoint lattice).
+    Vec3 onto = nearest_on_segment(here, points[seg], points[seg + 1]);
+    Evaluator::snap(onto);
+    Vec3 path[static_cast<std::size_t>(MaxWaypoints) + 2U];
+    int ahead = 0;
+    path[ahead++] = here;
+    for (int i = seg + 1; i < count; ++i)
+      if (ahead > 1 || !(points[i] == here)) path[ahead++] = points[i];
+    if (ahead < 2) path[ahead++] = eval_.goal();  // `from` is where the last path ended
+    const Params params = params_;
+    const Status s = setup(grid, from, goal_cell_, params, seed, guide_.scratch(), fly_lent_);
+    if (s != Status::kOk) return s;
+    seed_ = seed;
+    replan_ = Replan::kKept;
+    evaluate_ahead(path, ahead);
+    if (!gbest_cost_.feasible() && !(onto == here) && !(onto == path[1]) && ahead - 1 <= MaxWaypoints) {
+      for (int i = ahead; i > 1; --i) path[i] = path[i - 1];
+      path[1] = onto;
+      evaluate_ahead(path, ++ahead);
+    }
+    if (gbest_cost_.feasible()) {
+      stop_reason_ = StopReason::kPathStillFree;
+      phase_ = Phase::kDone;
+      return Status::kOk;
+    }
+    const int cut = blocked_segment(grid, path, ahead);
+    if (cut < 0 || !guide_.available()) {
+      widen();  // free but over the flight limits, or no scratch for a detour
+      return Status::kOk;
+    }
+    replan_ = Replan::kRepaired;
+    detour_from_ = cut;
+    detour_to_ = rejoin(grid, path, ahead, cut);
+    for (int i = 0; i < ahead; ++i) ahead_.col(i) = path[i];
+    ahead_count_ = ahead;
+    guide_.begin(eval_.grid(), cell_at(path[detour_to_]), 1);
+    phase_ = Phase::kDetour;
+    return Status::kOk;
+  }
+
+ private:
+  // gbest becomes path[0..count) (its first point the search's start),
+  // evaluated.
+  void evaluate_ahead(const Vec3* path, int count) {
+    if (count - 2 > waypoints()) eval_.set_waypoints(count - 2);
+    spread_along(path + 1, count - 2, gbest_);
+    ++evaluations_;
+    gbest_cost_ = eval_.evaluate(gbest_);
+    have_gbest_ = true;
+  }
+
+ public:
+  // replan_start() and step() to the end in one call.
+  Status replan(const Grid& grid, const Cell& from, std::uint32_t seed) {
+    const Status s = replan_start(grid, from, seed);
+    if (s != Status::kOk) return s;
+    Status r = Status::kRunning;
+    while (r == Status::kRunning) r = step(UINT32_MAX);
+    return r;
+  }
+
+  // How the last search began: a plan (kNone), or a replan that kept the
+  // path ahead, repaired it with a detour, or widened to a full plan.
+  enum class Replan : std::uint8_t { kNone, kKept, kRepaired, kWidened };
+  Replan replan_kind() const { return replan_; }
+
+ private:
+  // Everything start() does but choosing the first phase.
+  Status setup(const Grid& grid, const Cell& start_cell, const Cell& goal_cell, const Params& params,
+               std::uint32_t seed, Scratch* scratch, FlyableStore* fly) {
     phase_ = Phase::kIdle;
     // A refused start leaves no path behind, and no progress of the last search.
     have_gbest_ = false;
@@ -98,14 +216,18 @@ class Planner {
     stop_reason_ = StopReason::kNone;
     guide_.reset(nullptr);
     fly_store_ = nullptr;
+    fly_lent_ = nullptr;
     fly_outcome_ = FlyOutcome::kNotRun;
+    repairing_ = false;
     eval_.set_waypoints(0);
     const Status s = validate(grid, start_cell, goal_cell, params);
     if (s != Status::kOk) return s;
     grid_changes_ = grid.changes();
     params_ = params;
+    seed_ = seed;
     rng_ = Xorshift32(seed);
     guide_.reset(scratch);
+    fly_lent_ = fly;
     fly_store_ = has_flight_limits(params) ? fly : nullptr;
     fly_turns_ = 0;
     polishing_ = false;
@@ -136,14 +258,18 @@ class Planner {
     guide_seeded_ = 0;
     for (int& c : route_turns_) c = 0;
     phase_ = Phase::kInit;
-    if (guide_.available() && params_.guide_first) {
-      guide_.begin(eval_.grid(), goal_cell_, 0);
-      phase_ = Phase::kGuide;
-    } else {
-      begin_flyable();
-    }
     return Status::kOk;
   }
+
+  // A refused replan: like a refused start, no path behind.
+  Status refuse(Status why) {
+    phase_ = Phase::kIdle;
+    have_gbest_ = false;
+    replan_ = Replan::kNone;
+    return why;
+  }
+
+ public:
 
   // Does at most `budget` units of work, then returns kRunning or the final
   // status: kOk (collision-free best path within the flight limits),
@@ -183,6 +309,9 @@ class Planner {
           break;
         case Phase::kFlyable:
           if (!fly_.step()) finish_flyable();
+          break;
+        case Phase::kDetour:
+          if (!guide_.grow(cell_at(ahead_.col(detour_from_)))) finish_detour();
           break;
         case Phase::kIdle:
         case Phase::kDone:
@@ -251,7 +380,7 @@ class Planner {
   int flyable_turns() const { return fly_turns_; }
 
  private:
-  enum class Phase : std::uint8_t { kIdle, kInit, kSwarm, kRefine, kGuide, kFlyable, kDone };
+  enum class Phase : std::uint8_t { kIdle, kInit, kSwarm, kRefine, kGuide, kFlyable, kDetour, kDone };
   // What the limit-aware search gave: not run, a route (waiting in
   // fly_route_, then polished), a proof that the lattice holds no flyable
   // path, a route over MaxWaypoints, or no answer (its store ran out, or
@@ -499,7 +628,7 @@ class Planner {
   // iteration is the gbest refinement alone. While the lattice's route is
   // polished (finish()), always.
   bool refine_only() const {
-    if (polishing_) return true;
+    if (polishing_ || repairing_) return true;
     return !params_.swarm_when_guided && params_.refine_gbest && guide_seeded_ > 0 && best_cost().feasible();
   }
 
@@ -510,6 +639,10 @@ class Planner {
   // asked for no more work.)
   void finish(StopReason why) {
     stop_reason_ = why;
+    if (repairing_ && !best_cost().feasible() && why != StopReason::kEvaluationLimit) {
+      widen();  // the detour did not give a flyable path
+      return;
+    }
     if (fly_outcome_ == FlyOutcome::kAdopted && !polishing_ && why != StopReason::kEvaluationLimit &&
         why != StopReason::kProvenNotFlyable) {
       polishing_ = true;
@@ -536,6 +669,61 @@ class Planner {
       gbest_cost_ = swarm_best_cost_;
     }
     phase_ = Phase::kDone;
+  }
+
+  // The detour's wave ended: splice its route between the last free point
+  // before the cut and the rejoining point, then refine the whole path.
+  void finish_detour() {
+    const Cell before = cell_at(ahead_.col(detour_from_));
+    const Cell after = cell_at(ahead_.col(detour_to_));
+    Vec3 turns[static_cast<std::size_t>(MaxWaypoints)];
+    const int m = guide_.take_route(before, after, turns);
+    if (m < 0) {
+      finish(StopReason::kProvenUnreachable);  // the goal's side of the cut does not reach the vehicle's
+      return;
+    }
+    Vec3 path[static_cast<std::size_t>(MaxWaypoints)];
+    int n = 0;
+    bool fits = !guide_.over_capacity();
+    const auto put = [&](const Vec3& p) {
+      if (n > 0 && path[n - 1] == p) return;
+      if (n == MaxWaypoints) fits = false;
+      else path[n++] = p;
+    };
+    for (int i = 1; i <= detour_from_; ++i) put(ahead_.col(i));
+    if (detour_from_ > 0) put(cell_centre(before));
+    for (int i = 0; i < m; ++i) put(turns[i]);
+    if (detour_to_ < ahead_count_ - 1) {
+      put(cell_centre(after));
+      for (int i = detour_to_; i < ahead_count_ - 1; ++i) put(ahead_.col(i));
+    }
+    if (n > 0 && path[n - 1] == eval_.goal()) --n;
+    if (!fits) {
+      widen();
+      return;
+    }
+    if (n > waypoints()) eval_.set_waypoints(n);
+    spread_along(path, n, gbest_);
+    ++evaluations_;
+    gbest_cost_ = eval_.evaluate(gbest_);
+    repairing_ = true;
+    refiner_.reset();
+    stall_reference_ = -1.0F;
+    stall_since_ = iteration_;
+    stall_on_length_ = true;
+    cursor_ = 0;
+    phase_ = Phase::kRefine;
+  }
+
+  // The replan widens to a full plan from the vehicle's cell (the work so
+  // far stays counted).
+  void widen() {
+    const std::uint32_t spent = evaluations_;
+    const Params params = params_;
+    if (start(eval_.grid(), start_cell_, goal_cell_, params, seed_, guide_.scratch(), fly_lent_) != Status::kOk)
+      return;  // cannot happen: the replan validated the same cells and params
+    evaluations_ = spent;
+    replan_ = Replan::kWidened;
   }
 
   // Before the swarm, with flight limits and a store: the lattice search.
@@ -654,8 +842,18 @@ class Planner {
 
   GuideSeeder<Grid, MaxWaypoints> guide_{};
   FlyableSearch<Grid> fly_{};
-  FlyableStore* fly_store_ = nullptr;
+  FlyableStore* fly_store_ = nullptr;  // lent to this search (flight limits set)
+  FlyableStore* fly_lent_ = nullptr;   // lent by the caller, kept for a replan
   FlyOutcome fly_outcome_ = FlyOutcome::kNotRun;
+  // A replan: how it began; the path ahead of the vehicle (ahead_count_
+  // points, the vehicle's cell first) and the detour's ends in it.
+  Replan replan_ = Replan::kNone;
+  PointStore<MaxWaypoints + 2> ahead_{};
+  int ahead_count_ = 0;
+  int detour_from_ = 0;
+  int detour_to_ = 0;
+  bool repairing_ = false;  // the detour's path is refined (refine_only)
+  std::uint32_t seed_ = 0;
   int fly_turns_ = 0;
   PointStore<MaxWaypoints> fly_route_{};  // the lattice route's turning points, fly_turns_ of them
   bool polishing_ = false;                // the swarm ended; the refinement works on the lattice route

@@ -23,11 +23,12 @@ enum class Status : std::uint8_t {
   kNotFlyable,        // collision-free paths found, none within the climb, descent and turn limits
   kGridChanged,       // the grid was written after start(): the search ended, its path is void
   kFlyableUndecided,  // no path within the flight limits found, and none proven not to exist
+  kNoEarlierSearch,   // replan_start() before any search that left a path to replan from
 };
 
 // Number of enumerators; keep in step with the enum (a test walks them all).
 // New values go at the end, so that a status keeps its number (the C API's too).
-constexpr std::uint8_t kStatusCount = 16;
+constexpr std::uint8_t kStatusCount = 17;
 
 constexpr const char* status_message(Status s) {
   switch (s) {
@@ -55,6 +56,8 @@ constexpr const char* status_message(Status s) {
       return "no path within the flight limits found, none proven impossible (no or too small lattice store, limits "
              "finer than the lattice's gentlest climb or finest turn, or a turn radius, which the lattice does not "
              "model)";
+    case Status::kNoEarlierSearch:
+      return "no earlier search to replan from: plan once first (a refused start or replan leaves none)";
   }
   return "unknown status";
 }
@@ -78,6 +81,7 @@ constexpr const char* status_name(Status s) {
     case Status::kNotFlyable: return "not_flyable";
     case Status::kGridChanged: return "grid_changed";
     case Status::kFlyableUndecided: return "flyable_undecided";
+    case Status::kNoEarlierSearch: return "no_earlier_search";
   }
   return "unknown";
 }

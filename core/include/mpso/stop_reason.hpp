@@ -13,9 +13,10 @@ enum class StopReason : std::uint8_t {
   kEvaluationLimit,
   kProvenUnreachable,
   kProvenNotFlyable,
+  kPathStillFree,  // a replan: the last path ahead of the vehicle is still free and flyable
 };
 
-constexpr std::uint8_t kStopReasonCount = 6;
+constexpr std::uint8_t kStopReasonCount = 7;
 
 constexpr const char* stop_reason_name(StopReason r) {
   switch (r) {
@@ -25,6 +26,7 @@ constexpr const char* stop_reason_name(StopReason r) {
     case StopReason::kEvaluationLimit: return "evaluation_limit";
     case StopReason::kProvenUnreachable: return "proven_unreachable";
     case StopReason::kProvenNotFlyable: return "proven_not_flyable";
+    case StopReason::kPathStillFree: return "path_still_free";
   }
   return "unknown";
 }
@@ -37,6 +39,7 @@ constexpr const char* stop_reason_message(StopReason r) {
     case StopReason::kEvaluationLimit: return "evaluation limit";
     case StopReason::kProvenUnreachable: return "proven unreachable";
     case StopReason::kProvenNotFlyable: return "proven not flyable on the flight-limit lattice";
+    case StopReason::kPathStillFree: return "replan: the path ahead is still free, kept";
   }
   return "unknown stop reason";
 }

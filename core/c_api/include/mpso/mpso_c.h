@@ -79,7 +79,8 @@ typedef enum mpso_status {
   MPSO_NOT_FLYABLE = 13,    /* proven: no path of the flight-limit lattice joins start and goal within the limits */
   MPSO_GRID_CHANGED = 14,   /* the grid was written after mpso_start: the search ended, no path */
   MPSO_FLYABLE_UNDECIDED = 15, /* no path within the flight limits found, none proven impossible */
-  MPSO_STATUS_COUNT = 16    /* new values are added before it: every status keeps its number */
+  MPSO_NO_EARLIER_SEARCH = 16, /* mpso_replan before a search that left a path (or after a refused one) */
+  MPSO_STATUS_COUNT = 17    /* new values are added before it: every status keeps its number */
 } mpso_status;
 
 typedef enum mpso_stop_reason {
@@ -88,7 +89,8 @@ typedef enum mpso_stop_reason {
   MPSO_STOP_ITERATION_LIMIT = 2,
   MPSO_STOP_EVALUATION_LIMIT = 3,
   MPSO_STOP_PROVEN_UNREACHABLE = 4,
-  MPSO_STOP_PROVEN_NOT_FLYABLE = 5 /* the flight-limit lattice holds no path (MPSO_NOT_FLYABLE) */
+  MPSO_STOP_PROVEN_NOT_FLYABLE = 5, /* the flight-limit lattice holds no path (MPSO_NOT_FLYABLE) */
+  MPSO_STOP_PATH_STILL_FREE = 6     /* a replan kept the last path ahead of the vehicle: still free */
 } mpso_stop_reason;
 
 typedef struct mpso_cell {
@@ -187,6 +189,19 @@ mpso_status mpso_step(mpso_instance* inst, uint32_t budget, mpso_progress* progr
 mpso_status mpso_plan(mpso_instance* inst, mpso_cell start, mpso_cell goal, const mpso_params* params,
                       uint32_t seed, mpso_progress* progress);
 mpso_status mpso_get_progress(const mpso_instance* inst, mpso_progress* progress);
+
+/* Replanning after the map changed: edit the instance's grid (mpso_grid_set,
+ * mpso_grid_fill_box), then plan again to the last search's goal from the
+ * vehicle's cell `from`, with the last search's params, reusing its path:
+ * kept when the part ahead of `from` is still free (MPSO_STOP_PATH_STILL_FREE),
+ * else repaired by a detour around the cut, else a full plan from `from`.
+ * Refused with MPSO_NO_EARLIER_SEARCH (no search yet, or the last start or
+ * replan was refused), MPSO_START_OUTSIDE_GRID / MPSO_START_BLOCKED for
+ * `from`, MPSO_GOAL_BLOCKED when the goal was built over, MPSO_START_EQUALS_GOAL;
+ * a refused replan exposes no path. mpso_replan_start then mpso_step, or
+ * mpso_replan to the end (`progress` may be NULL). */
+mpso_status mpso_replan_start(mpso_instance* inst, mpso_cell from, uint32_t seed);
+mpso_status mpso_replan(mpso_instance* inst, mpso_cell from, uint32_t seed, mpso_progress* progress);
 
 /* Best path so far: point 0 is the start, point count-1 the goal. While
  * MPSO_RUNNING it may still collide (progress.blocked_cells > 0); after a final

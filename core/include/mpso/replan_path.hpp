@@ -1,0 +1,108 @@
+// The geometry of a replan (Planner::replan_start): where the vehicle is on
+// the last path, the part of it still ahead, and where a new obstacle cuts
+// that part. Free functions over a path's points (start, waypoints, goal),
+// so the planner's phases stay in planner.hpp.
+//
+// Work: each is one pass over the path's points; blocked_segment() and
+// rejoin() walk segments (segment_walk.hpp), so their cost is the path's
+// length in cells, whatever the grid's size.
+#pragma once
+
+#include <cmath>
+
+#include "mpso/cell.hpp"
+#include "mpso/lattice.hpp"
+#include "mpso/segment.hpp"
+#include "mpso/vec3.hpp"
+
+namespace mpso {
+namespace replan_detail {
+
+inline float dot(const Vec3& a, const Vec3& b) { return a.x() * b.x() + a.y() * b.y() + a.z() * b.z(); }
+
+}  // namespace replan_detail
+
+// The point of the segment a-b nearest to p (written out in one order: the
+// same bits on every target).
+inline Vec3 nearest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 d = b - a;
+  const float dd = replan_detail::dot(d, d);
+  float t = dd > 0.0F ? replan_detail::dot(p - a, d) / dd : 0.0F;
+  t = t < 0.0F ? 0.0F : (t > 1.0F ? 1.0F : t);
+  return a + t * d;
+}
+
+// The segment of points[0..count) nearest to p (the first of equals).
+inline int nearest_segment(const Vec3* points, int count, const Vec3& p) {
+  int best = 0;
+  float best_d2 = -1.0F;
+  for (int i = 0; i + 1 < count; ++i) {
+    const Vec3 e = p - nearest_on_segment(p, points[i], points[i + 1]);
+    const float d2 = replan_detail::dot(e, e);
+    if (best_d2 < 0.0F || d2 < best_d2) {
+      best_d2 = d2;
+      best = i;
+    }
+  }
+  return best;
+}
+
+// The point at `fraction` (0..1, clamped) of the path's length: where the
+// vehicle is when it has flown that much of points[0..count).
+inline Vec3 point_along(const Vec3* points, int count, float fraction) {
+  if (count < 2) return count == 1 ? points[0] : Vec3::Zero();
+  float total = 0.0F;
+  for (int i = 0; i + 1 < count; ++i) {
+    const Vec3 d = points[i + 1] - points[i];
+    total += std::sqrt(replan_detail::dot(d, d));
+  }
+  const float f = fraction < 0.0F ? 0.0F : (fraction > 1.0F ? 1.0F : fraction);
+  float left = f * total;
+  for (int i = 0; i + 1 < count; ++i) {
+    const Vec3 d = points[i + 1] - points[i];
+    const float len = std::sqrt(replan_detail::dot(d, d));
+    if (left <= len && len > 0.0F) return points[i] + (left / len) * d;
+    left -= len;
+  }
+  return points[count - 1];
+}
+
+// A planner's best path as points (at most `max`): the input of point_along().
+template <class Planner>
+int best_points(const Planner& planner, Vec3* out, int max) {
+  const int n = planner.best_point_count() < max ? planner.best_point_count() : max;
+  for (int i = 0; i < n; ++i) out[i] = planner.best_point(i);
+  return n;
+}
+
+// The cell holding a point of the grid (the nearest centre; a point exactly
+// halfway goes up, like the planner's repair).
+inline Cell cell_at(const Vec3& p) {
+  LatticePoint l{};
+  to_lattice(p, l);
+  return Cell{(l.x + kLatticeScale / 2) >> 8, (l.y + kLatticeScale / 2) >> 8, (l.z + kLatticeScale / 2) >> 8};
+}
+
+// The first segment of points[0..count) that touches an occupied cell, or
+// -1 when the whole path is free.
+template <class Grid>
+int blocked_segment(const Grid& grid, const Vec3* points, int count) {
+  for (int i = 0; i + 1 < count; ++i)
+    if (!segment_free(grid, points[i], points[i + 1])) return i;
+  return -1;
+}
+
+// Where a detour around a cut at segment `cut` rejoins the path: the first
+// point after the cut whose cell is free and from which every segment to
+// the goal is free. The goal (count - 1) when nothing nearer qualifies.
+template <class Grid>
+int rejoin(const Grid& grid, const Vec3* points, int count, int cut) {
+  int from_here = count - 1;  // every segment from from_here on is free
+  for (int i = count - 2; i > cut; --i) {
+    if (!segment_free(grid, points[i], points[i + 1])) break;
+    if (!grid.blocked(cell_at(points[i]))) from_here = i;
+  }
+  return from_here;
+}
+
+}  // namespace mpso
