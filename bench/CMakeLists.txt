@@ -27,3 +27,15 @@ else()
   message(STATUS "OMPL not found: mpso-bench builds without the OMPL peers")
   target_compile_definitions(mpso-bench PRIVATE MPSO_BENCH_HAVE_OMPL=0)
 endif()
+
+# The replan bar (issue 18): C flight code against the C API built for 64^3
+# grids and 32 waypoints (the same mpso_c.cpp with other capacities), and an
+# independent path check from host_tests/support. bench/replan/run.py runs it.
+add_library(mpso_c64 STATIC ${PROJECT_SOURCE_DIR}/core/c_api/mpso_c.cpp)
+target_include_directories(mpso_c64 PUBLIC ${PROJECT_SOURCE_DIR}/core/c_api/include ${PROJECT_SOURCE_DIR}/core/include)
+target_link_libraries(mpso_c64 PRIVATE mpso::core)
+target_compile_definitions(mpso_c64 PUBLIC MPSO_C_GRID_X=64 MPSO_C_GRID_Y=64 MPSO_C_GRID_Z=64 MPSO_C_MAX_PARTICLES=10
+                                           MPSO_C_MAX_WAYPOINTS=32 MPSO_C_INSTANCES=1 MPSO_C_FLYABLE_NODES=0)
+add_executable(mpso-replan-bar replan/replan_bar.c replan/path_check.cpp)
+target_include_directories(mpso-replan-bar PRIVATE ${PROJECT_SOURCE_DIR}/host_tests)
+target_link_libraries(mpso-replan-bar PRIVATE mpso_c64 mpso::warnings m)

@@ -62,22 +62,27 @@ mpso::Cell plan_and_fly(const mpso::Params& params) {
 
 }  // namespace
 
-TEST_CASE("replan: a change away from the path keeps the path ahead, at the cost of one evaluation") {
+TEST_CASE("replan: a change away from the path keeps the path ahead, only refined") {
   const mpso::Params params = mpso::tuned_preset();
   const mpso::Cell from = plan_and_fly(params);
-  const mpso::Vec3 goal_side = g_planner.best_point(g_planner.best_point_count() - 2);
+  mpso::Vec3 old_path[Planner::kMaxPathPoints];
+  const int old_count = mpso::best_points(g_planner, old_path, Planner::kMaxPathPoints);
   g_grid.fill_box(mpso::CellBox{{17, 1, 1}, {18, 2, 2}});  // far from the path
   CHECK(g_planner.replan(g_grid, from, 2U) == mpso::Status::kOk);
   CHECK(g_planner.replan_kind() == Planner::Replan::kKept);
   CHECK(g_planner.progress().stop_reason == mpso::StopReason::kPathStillFree);
-  CHECK(g_planner.progress().evaluations == 1U);
+  // Refinement trials only: n per iteration, no particle, no wave.
+  CHECK(g_planner.progress().evaluations <= 2U + static_cast<std::uint32_t>(g_planner.waypoints()) *
+                                                     g_planner.progress().iteration);
   const mpso_test::Checked c = mpso_test::check_planner_path(g_grid, g_planner, from, kGoal);
   CAPTURE(c.why);
   CHECK(c.valid);
-  // The old path's last turning point is still on it.
-  bool kept = false;
-  for (int i = 1; i + 1 < g_planner.best_point_count(); ++i) kept = kept || g_planner.best_point(i) == goal_side;
-  CHECK(kept);
+  // Kept: every point of the new path within 2 cells of the old one.
+  for (int i = 0; i < g_planner.best_point_count(); ++i) {
+    const mpso::Vec3 p = g_planner.best_point(i);
+    const int k = mpso::nearest_segment(old_path, old_count, p);
+    CHECK((p - mpso::nearest_on_segment(p, old_path[k], old_path[k + 1])).norm() <= 2.0F);
+  }
 }
 
 TEST_CASE("replan: a box across the path ahead is avoided by a detour, about as short as a cold plan") {

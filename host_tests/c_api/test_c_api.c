@@ -398,7 +398,7 @@ static void test_replan(void) {
   const mpso_box far_box = {{20, 20, 20}, {22, 22, 22}};
   CHECK(mpso_grid_fill_box(p, &far_box, 1) == MPSO_OK);
   CHECK(mpso_replan(p, from, 2, &pr) == MPSO_OK);
-  CHECK(pr.stop_reason == MPSO_STOP_PATH_STILL_FREE && pr.evaluations <= 2U);
+  CHECK(pr.stop_reason == MPSO_STOP_PATH_STILL_FREE);
   CHECK(path_starts_free(p, from));
   /* A: a box across the path before the goal: a detour, stepped. */
   const mpso_box cut = {{16, 9, 0}, {18, 15, 6}};

@@ -109,8 +109,8 @@ class Planner {
   // store; then step() as after start(). Cheapest first:
   //  - the last path ahead of `from` (from `from` to the next waypoint of
   //    the segment nearest it, then on) is still free and within the limits:
-  //    it is the answer, at once (stop reason kPathStillFree; the cost of one
-  //    evaluation of that path, whatever the grid's size);
+  //    it is kept, only refined (stop reason kPathStillFree; evaluations of
+  //    that path only, whatever the grid's size);
   //  - an obstacle cuts it: a detour from the last free point before the cut
   //    to the first point after it from which the path is free to the goal
   //    (a 26-move guide wave from that point, which grows only as far as the
@@ -159,8 +159,7 @@ class Planner {
       evaluate_ahead(path, ++ahead);
     }
     if (gbest_cost_.feasible()) {
-      stop_reason_ = StopReason::kPathStillFree;
-      phase_ = Phase::kDone;
+      begin_refining();
       return Status::kOk;
     }
     const int cut = blocked_segment(grid, path, ahead);
@@ -643,6 +642,7 @@ class Planner {
       widen();  // the detour did not give a flyable path
       return;
     }
+    if (replan_ == Replan::kKept && why != StopReason::kEvaluationLimit) stop_reason_ = StopReason::kPathStillFree;
     if (fly_outcome_ == FlyOutcome::kAdopted && !polishing_ && why != StopReason::kEvaluationLimit &&
         why != StopReason::kProvenNotFlyable) {
       polishing_ = true;
@@ -706,6 +706,9 @@ class Planner {
     spread_along(path, n, gbest_);
     ++evaluations_;
     gbest_cost_ = eval_.evaluate(gbest_);
+    begin_refining();
+  }
+  void begin_refining() {
     repairing_ = true;
     refiner_.reset();
     stall_reference_ = -1.0F;

@@ -39,7 +39,7 @@ constexpr const char* stop_reason_message(StopReason r) {
     case StopReason::kEvaluationLimit: return "evaluation limit";
     case StopReason::kProvenUnreachable: return "proven unreachable";
     case StopReason::kProvenNotFlyable: return "proven not flyable on the flight-limit lattice";
-    case StopReason::kPathStillFree: return "replan: the path ahead is still free, kept";
+    case StopReason::kPathStillFree: return "replan: the path ahead is still free, kept and refined";
   }
   return "unknown stop reason";
 }
