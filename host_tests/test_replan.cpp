@@ -13,23 +13,35 @@
 
 namespace {
 
-// Small types: the suite also runs on a 128 KB target.
-using Grid = mpso::OccupancyGrid<20, 20, 20>;
-using Planner = mpso::Planner<Grid, 10, 12>;
+// Small types and one planner: the suite also runs on a 128 KB target
+// (stm32f405), beside test_planner.cpp's.
+using Grid = mpso::OccupancyGrid<16, 16, 16>;
+using Planner = mpso::Planner<Grid, 10, 10>;
 
 Grid g_grid;
 Planner::Scratch g_guide;
 Planner g_planner;
-Planner g_cold;
 
 const mpso::Cell kStart{1, 1, 1};
-const mpso::Cell kGoal{18, 17, 16};
+const mpso::Cell kGoal{14, 13, 12};
 
 // Two towers between start and goal, so the path bends.
 void load_world() {
-  REQUIRE(g_grid.reset(20, 20, 20) == mpso::Status::kOk);
-  g_grid.fill_box(mpso::CellBox{{6, 3, 0}, {8, 9, 14}});
-  g_grid.fill_box(mpso::CellBox{{11, 9, 0}, {13, 16, 12}});
+  REQUIRE(g_grid.reset(16, 16, 16) == mpso::Status::kOk);
+  g_grid.fill_box(mpso::CellBox{{4, 2, 0}, {6, 7, 11}});
+  g_grid.fill_box(mpso::CellBox{{9, 7, 0}, {10, 12, 9}});
+}
+
+struct Saved {
+  int count = 0;
+  mpso::Vec3 points[Planner::kMaxPathPoints];
+  float length = 0.0F;
+};
+Saved save(const Planner& p) {
+  Saved s;
+  s.count = mpso::best_points(p, s.points, Planner::kMaxPathPoints);
+  s.length = p.best_cost().length;
+  return s;
 }
 
 // The point at fraction f of the planner's path.
@@ -42,11 +54,11 @@ mpso::CellBox box_around(const mpso::Cell& c, int r) {
   return mpso::CellBox{{c.x - r, c.y - r, c.z - r}, {c.x + r, c.y + r, c.z + r}};
 }
 
-bool same_bits(const Planner& a, const Planner& b) {
-  if (a.best_point_count() != b.best_point_count()) return false;
-  for (int i = 0; i < a.best_point_count(); ++i) {
-    const mpso::Vec3 pa = a.best_point(i), pb = b.best_point(i);
-    if (std::memcmp(pa.data(), pb.data(), sizeof(float) * 3U) != 0) return false;
+bool same_bits(const Saved& a, const Planner& b) {
+  if (a.count != b.best_point_count()) return false;
+  for (int i = 0; i < a.count; ++i) {
+    const mpso::Vec3 pb = b.best_point(i);
+    if (std::memcmp(a.points[i].data(), pb.data(), sizeof(float) * 3U) != 0) return false;
   }
   return true;
 }
@@ -67,7 +79,7 @@ TEST_CASE("replan: a change away from the path keeps the path ahead, only refine
   const mpso::Cell from = plan_and_fly(params);
   mpso::Vec3 old_path[Planner::kMaxPathPoints];
   const int old_count = mpso::best_points(g_planner, old_path, Planner::kMaxPathPoints);
-  g_grid.fill_box(mpso::CellBox{{17, 1, 1}, {18, 2, 2}});  // far from the path
+  g_grid.fill_box(mpso::CellBox{{13, 1, 1}, {14, 2, 2}});  // far from the path
   CHECK(g_planner.replan(g_grid, from, 2U) == mpso::Status::kOk);
   CHECK(g_planner.replan_kind() == Planner::Replan::kKept);
   CHECK(g_planner.progress().stop_reason == mpso::StopReason::kPathStillFree);
@@ -96,8 +108,10 @@ TEST_CASE("replan: a box across the path ahead is avoided by a detour, about as 
   const mpso_test::Checked c = mpso_test::check_planner_path(g_grid, g_planner, from, kGoal);
   CAPTURE(c.why);
   CHECK(c.valid);
-  REQUIRE(g_cold.plan(g_grid, from, kGoal, params, 2U, &g_guide) == mpso::Status::kOk);
-  CHECK(g_planner.best_cost().length <= 1.05F * g_cold.best_cost().length);
+  const float replanned = g_planner.best_cost().length;
+  REQUIRE(g_planner.plan(g_grid, from, kGoal, params, 2U, &g_guide) == mpso::Status::kOk);  // cold, the same cell
+  // Within 10 % on this small world (the bar, 5 % on 64^3 cities, is bench/replan/run.py's).
+  CHECK(replanned <= 1.10F * g_planner.best_cost().length);
 }
 
 TEST_CASE("replan: stepped or in one call, the same bits") {
@@ -105,16 +119,17 @@ TEST_CASE("replan: stepped or in one call, the same bits") {
   const mpso::Cell from = plan_and_fly(params);
   const mpso::CellBox box = box_around(mpso::cell_at(point_at(g_planner, 0.55F)), 2);
   g_grid.fill_box(box);
-  // g_cold plans the same first path, then replans in steps of one unit.
-  load_world();
-  REQUIRE(g_cold.plan(g_grid, kStart, kGoal, params, 1U, &g_guide) == mpso::Status::kOk);
-  g_grid.fill_box(box);
   REQUIRE(g_planner.replan(g_grid, from, 3U) == mpso::Status::kOk);
-  REQUIRE(g_cold.replan_start(g_grid, from, 3U) == mpso::Status::kOk);
+  const Saved one_call = save(g_planner);
+  // The same first plan again, then the replan in steps of one unit.
+  load_world();
+  REQUIRE(g_planner.plan(g_grid, kStart, kGoal, params, 1U, &g_guide) == mpso::Status::kOk);
+  g_grid.fill_box(box);
+  REQUIRE(g_planner.replan_start(g_grid, from, 3U) == mpso::Status::kOk);
   mpso::Status s = mpso::Status::kRunning;
-  for (int i = 0; i < 1000000 && s == mpso::Status::kRunning; ++i) s = g_cold.step(1U);
+  for (int i = 0; i < 1000000 && s == mpso::Status::kRunning; ++i) s = g_planner.step(1U);
   CHECK(s == mpso::Status::kOk);
-  CHECK(same_bits(g_planner, g_cold));
+  CHECK(same_bits(one_call, g_planner));
 }
 
 TEST_CASE("replan: without a guide scratch the replan widens to a full plan") {

@@ -414,6 +414,26 @@ cli_test(result_echoes_the_run --expect 3
   --stdout-contains "\"grid\": [25, 25, 25], \"limits\": {\"max_climb_deg\": 40, \"max_descent_deg\": null, \"max_turn_deg\": null, \"min_turn_radius\": null}, \"tightest_turn_radius\": null"
   -- ${PLAN} ${DATA}/shaft.json --json --max-climb 40)
 
+# Replanning (issue 18): paper-env2 with two events (a box across the path at
+# 30 %, one far from it at 50 %), every replan judged by the validator on its
+# own grid as the events edit it; the SVG draws them; bad event files exit 2
+# with one line; a vehicle buried by its event's box gets start_blocked (exit 3).
+set(EVENTS ${CMAKE_CURRENT_SOURCE_DIR}/events)
+add_test(NAME frontend_replan_events
+  COMMAND bash -c "\"$0\" \"$1\" --events \"$2\" --json > \"$3\" && \"$4\" \"$1\" \"$3\" --events \"$2\" && grep -q '\"kind\": \"repaired\"' \"$3\" && grep -q '\"kind\": \"kept\"' \"$3\""
+          ${PLAN} ${SCEN}/paper-env2.json ${EVENTS}/paper-env2.json ${WORK}/replan-events.json ${CHECK})
+cli_test(replan_events_svg --expect 0 -- ${PLAN} ${SCEN}/paper-env2.json --events ${EVENTS}/paper-env2.json
+         --svg ${WORK}/replan-events.svg)
+add_test(NAME frontend_replan_events_svg_draws
+  COMMAND bash -c "\"$0\" \"$1\" --events \"$2\" --svg \"$3\" > /dev/null && grep -q 'class=\"replan\"' \"$3\" && grep -q 'class=\"flown\"' \"$3\""
+          ${PLAN} ${SCEN}/paper-env2.json ${EVENTS}/paper-env2.json ${WORK}/replan-events-draws.svg)
+foreach(bad bad_at bad_box bad_key malformed)
+  cli_test(replan_events_${bad} --expect 2 --one-line-error -- ${PLAN} ${SCEN}/paper-env2.json --events ${EVENTS}/${bad}.json)
+endforeach()
+cli_test(replan_events_missing_file --expect 2 --one-line-error -- ${PLAN} ${SCEN}/paper-env2.json --events ${WORK}/no-such-events.json)
+cli_test(replan_events_vehicle_buried --expect 3 --stdout-contains "start_blocked"
+         -- ${PLAN} ${SCEN}/paper-env2.json --events ${EVENTS}/start_buried.json --json)
+
 # --- JSON Schema files (port/host/schema/), checked with python3-jsonschema --
 # Debian's python3 first: python3-jsonschema is installed for it.
 find_program(MPSO_SCHEMA_PYTHON NAMES python3 HINTS /usr/bin DOC "python3 with jsonschema (Debian python3-jsonschema)")
@@ -435,6 +455,8 @@ add_test(NAME schema_result_unreachable COMMAND ${SCHEMA_CHECK} results ${RESULT
   -- bash -c "\"$0\" sealed 25 5 \"$1\" && \"$2\" \"$1\" --json" ${GEN} ${WORK}/schema-sealed-25.json ${PLAN})
 add_test(NAME schema_result_unreachable_plain_pso COMMAND ${SCHEMA_CHECK} results ${RESULT_SCHEMA} --status unreachable
   -- bash -c "\"$0\" sealed 25 6 \"$1\" && \"$2\" \"$1\" --json --preset plain-pso" ${GEN} ${WORK}/schema-sealed-25-6.json ${PLAN})
+add_test(NAME schema_result_replans COMMAND ${SCHEMA_CHECK} results ${RESULT_SCHEMA} --status ok
+  -- ${PLAN} ${SCEN}/paper-env2.json --events ${CMAKE_CURRENT_SOURCE_DIR}/events/paper-env2.json --json)
 add_test(NAME schema_result_not_flyable COMMAND ${SCHEMA_CHECK} results ${RESULT_SCHEMA} --status not_flyable
   -- ${PLAN} ${DATA}/shaft.json --json --max-climb 40)
 add_test(NAME schema_result_frame_geodetic COMMAND ${SCHEMA_CHECK} results ${RESULT_SCHEMA} --status ok

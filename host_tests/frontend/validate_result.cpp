@@ -1,5 +1,5 @@
 // validate_result SCENARIO.json RESULT.json [--seed S] [--metres CELL_SIZE OX,OY,OZ]
-//                 [--limits CLIMB,DESCENT,TURN] [--radius CELLS] [--clearance K]
+//                 [--limits CLIMB,DESCENT,TURN] [--radius CELLS] [--clearance K] [--events FILE]
 // validate_result MAP.3dmap:SCEN.3dscen:INDEX RESULT.json [--seed S]
 //
 // --limits: every segment's climb/descent and every turn within these
@@ -9,6 +9,10 @@
 // --clearance: the path judged against the world with every obstacle grown
 // by K cells (Chebyshev) and the K layers along the ground and the grid's
 // faces blocked, as mpso-plan's clearance defines it.
+// --events: the result of mpso-plan --events FILE: after the path, every
+// event's boxes are applied to this validator's own grid in turn and its
+// replan judged like the path: "ok", from its vehicle cell's centre to the
+// goal, every segment free on the grid as edited, its length re-measured.
 //
 // Independent check of one mpso-plan --json result. With --metres the path
 // judged is "waypoints_m" taken back to cells, c = (m - O) / CELL_SIZE (a map
@@ -170,6 +174,63 @@ void apply_clearance(World& w, int k) {
       }
 }
 
+// Every segment free on w, the reported length the measured one; returns it.
+double judge_segments(const World& w, const std::vector<std::array<double, 3>>& pts, const json& wps,
+                      const json& reported_length, const std::string& what) {
+  const auto blocked = [&w](int x, int y, int z) { return w.blocked(x, y, z); };
+  double length = 0.0;
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    std::string why;
+    if (!mpso_test::brute_force_segment_free(blocked, w.extent, pts[i].data(), pts[i + 1].data(), &why)) {
+      fail(what + "segment " + std::to_string(i) + " (" + wps[i].dump() + " -> " + wps[i + 1].dump() + "): " + why);
+    }
+    const double dx = pts[i + 1][0] - pts[i][0], dy = pts[i + 1][1] - pts[i][1], dz = pts[i + 1][2] - pts[i][2];
+    length += std::sqrt(dx * dx + dy * dy + dz * dz);
+  }
+  if (!reported_length.is_number()) fail(what + "length is not a number");
+  const double reported = static_cast<double>(as_float(reported_length));
+  // The planner sums in float: allow its rounding (a few ulps per segment), nothing more.
+  const double tolerance = 1e-6 * length * static_cast<double>(pts.size()) + 1e-5;
+  if (std::fabs(reported - length) > tolerance) {
+    fail(what + "reported length " + reported_length.dump() + " but the waypoints measure " + std::to_string(length));
+  }
+  return length;
+}
+
+// --events: each event's boxes applied to w in turn, then its replan judged.
+void judge_replans(World w, const json& result, const json& doc) {
+  const json& events = doc.is_object() ? doc.at("events") : doc;
+  if (!result.contains("replans") || !result["replans"].is_array()) fail("no \"replans\" in the result");
+  const json& replans = result["replans"];
+  if (replans.size() != events.size()) fail("not one replan per event");
+  for (std::size_t k = 0; k < events.size(); ++k) {
+    const std::string what = "replan " + std::to_string(k) + ": ";
+    for (const char* key : {"add_boxes", "remove_boxes"}) {
+      if (!events[k].contains(key)) continue;
+      for (const json& b : events[k][key]) {
+        for (int z = b.at(2).get<int>(); z <= b.at(5).get<int>(); ++z)
+          for (int y = b.at(1).get<int>(); y <= b.at(4).get<int>(); ++y)
+            for (int x = b.at(0).get<int>(); x <= b.at(3).get<int>(); ++x)
+              w.occupied[(static_cast<std::size_t>(z) * static_cast<std::size_t>(w.extent[1]) + static_cast<std::size_t>(y)) *
+                             static_cast<std::size_t>(w.extent[0]) +
+                         static_cast<std::size_t>(x)] = std::string(key) == "add_boxes" ? 1 : 0;
+      }
+    }
+    const json& rp = replans[k];
+    if (rp.at("status") != "ok") fail(what + "status is " + rp.at("status").dump());
+    const json& wps = rp.at("waypoints");
+    std::vector<std::array<double, 3>> pts;
+    for (const json& p : wps) pts.push_back({static_cast<double>(as_float(p.at(0))), static_cast<double>(as_float(p.at(1))),
+                                             static_cast<double>(as_float(p.at(2)))});
+    if (pts.size() < 2) fail(what + "fewer than 2 waypoints");
+    for (std::size_t a = 0; a < 3; ++a) {
+      if (pts.front()[a] != rp.at("from").at(a).get<int>()) fail(what + "first waypoint is not the vehicle's cell");
+      if (pts.back()[a] != w.goal[a]) fail(what + "last waypoint is not the goal exactly");
+    }
+    judge_segments(w, pts, wps, rp.at("length"), what);
+  }
+}
+
 // "x,y,z" as three doubles.
 bool parse_offset(const std::string& text, double out[3]) {
   std::istringstream in(text);
@@ -189,6 +250,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::string seed_text;
+  std::string events_path;
   bool metres = false;
   double cell_size = 0.0, offset[3] = {0.0, 0.0, 0.0};
   bool limited = false;
@@ -209,6 +271,8 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--clearance" && i + 1 < argc) {
       clearance = std::atoi(argv[++i]);
+    } else if (a == "--events" && i + 1 < argc) {
+      events_path = argv[++i];
     } else if (a == "--metres" && i + 2 < argc) {
       metres = true;
       cell_size = std::atof(argv[++i]);
@@ -230,8 +294,8 @@ int main(int argc, char** argv) {
     const std::set<std::string> keys = {"schema", "status",      "length", "waypoints", "iterations",     "evaluations",
                                         "seed",   "stop_reason", "preset", "particles", "waypoint_count", "grid",
                                         "limits", "tightest_turn_radius", "timings"};
-    // Present for a scenario with a frame (metres, latitude/longitude).
-    const std::set<std::string> optional_keys = {"waypoints_m", "waypoints_geodetic"};
+    // Present for a scenario with a frame (metres, latitude/longitude), and with --events.
+    const std::set<std::string> optional_keys = {"waypoints_m", "waypoints_geodetic", "replans"};
     if (!r.is_object()) fail("result is not an object");
     for (auto it = r.begin(); it != r.end(); ++it) {
       if (keys.count(it.key()) == 0U && optional_keys.count(it.key()) == 0U) fail("unexpected key \"" + it.key() + "\"");
@@ -285,23 +349,7 @@ int main(int argc, char** argv) {
       if (pts.front()[a] != w.start[a]) fail("first waypoint is not the start exactly");
       if (pts.back()[a] != w.goal[a]) fail("last waypoint is not the goal exactly");
     }
-    const auto blocked = [&w](int x, int y, int z) { return w.blocked(x, y, z); };
-    double length = 0.0;
-    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
-      std::string why;
-      if (!mpso_test::brute_force_segment_free(blocked, w.extent, pts[i].data(), pts[i + 1].data(), &why)) {
-        fail("segment " + std::to_string(i) + " (" + wps[i].dump() + " -> " + wps[i + 1].dump() + "): " + why);
-      }
-      const double dx = pts[i + 1][0] - pts[i][0], dy = pts[i + 1][1] - pts[i][1], dz = pts[i + 1][2] - pts[i][2];
-      length += std::sqrt(dx * dx + dy * dy + dz * dz);
-    }
-    if (!r["length"].is_number()) fail("length is not a number");
-    const double reported = static_cast<double>(as_float(r["length"]));
-    // The planner sums in float: allow its rounding (a few ulps per segment), nothing more.
-    const double tolerance = 1e-6 * length * static_cast<double>(pts.size()) + 1e-5;
-    if (std::fabs(reported - length) > tolerance) {
-      fail("reported length " + r["length"].dump() + " but the waypoints measure " + std::to_string(length));
-    }
+    const double length = judge_segments(w, pts, wps, r["length"], "");
     if (limited) {
       const std::string why = mpso_test::check_flight_limits(
           mpso_test::flight_angles(pts.data(), pts.size()), limits[0], limits[1],
@@ -317,6 +365,7 @@ int main(int argc, char** argv) {
     }
     const double sx = w.goal[0] - w.start[0], sy = w.goal[1] - w.start[1], sz = w.goal[2] - w.start[2];
     if (length < std::sqrt(sx * sx + sy * sy + sz * sz) - 1e-9) fail("path shorter than the straight line");
+    if (!events_path.empty()) judge_replans(w, r, read_json(events_path));
     std::printf("valid: %zu waypoints, length %.6f\n", pts.size(), length);
     return 0;
   } catch (const std::exception& e) {

@@ -47,10 +47,12 @@ inline int nearest_segment(const Vec3* points, int count, const Vec3& p) {
   return best;
 }
 
-// The point at `fraction` (0..1, clamped) of the path's length: where the
-// vehicle is when it has flown that much of points[0..count).
-inline Vec3 point_along(const Vec3* points, int count, float fraction) {
-  if (count < 2) return count == 1 ? points[0] : Vec3::Zero();
+// The point at `fraction` (0..1, clamped) of the path's length (where the
+// vehicle is when it has flown that much of points[0..count)) into `at`;
+// returns the segment holding it (its first point's index).
+inline int segment_along(const Vec3* points, int count, float fraction, Vec3& at) {
+  at = count >= 1 ? points[count - 1] : Vec3::Zero();
+  if (count < 2) return 0;
   float total = 0.0F;
   for (int i = 0; i + 1 < count; ++i) {
     const Vec3 d = points[i + 1] - points[i];
@@ -61,10 +63,18 @@ inline Vec3 point_along(const Vec3* points, int count, float fraction) {
   for (int i = 0; i + 1 < count; ++i) {
     const Vec3 d = points[i + 1] - points[i];
     const float len = std::sqrt(replan_detail::dot(d, d));
-    if (left <= len && len > 0.0F) return points[i] + (left / len) * d;
+    if (left <= len && len > 0.0F) {
+      at = points[i] + (left / len) * d;
+      return i;
+    }
     left -= len;
   }
-  return points[count - 1];
+  return count - 2;
+}
+inline Vec3 point_along(const Vec3* points, int count, float fraction) {
+  Vec3 at;
+  segment_along(points, count, fraction, at);
+  return at;
 }
 
 // A planner's best path as points (at most `max`): the input of point_along().

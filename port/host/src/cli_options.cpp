@@ -101,6 +101,9 @@ const char* const kPlanFooter =
     "atan2(dz, horizontal length) of a segment, turn = angle between consecutive segment directions.\n"
     "--min-turn-radius R (cells) or --min-turn-radius-m M (metres; needs a frame): at every corner of angle t,\n"
     "R tan(t/2) fits within half of each straight run beside it (a fixed wing's fillet of radius R fits).\n"
+    "--events FILE: [{\"at\": F, \"add_boxes\": [[x0,y0,z0,x1,y1,z1], ...], \"remove_boxes\": [...]}, ...]; at each\n"
+    "event the vehicle is at fraction F of the current path, the boxes change the grid, and the planner\n"
+    "replans from the vehicle's cell (JSON \"replans\"; the SVG draws the flown part and each new path).\n"
     "--qgc-plan and --wpl write the path as a QGroundControl mission (needs a frame with a\n"
     "geodetic_origin); altitudes AMSL (frame 0) or, with --mission-altitude relative, above the start.\n"
     "--json prints one object (\"schema\": \"mpso-result/1\"; port/host/schema/result.schema.json).\n"
@@ -205,6 +208,11 @@ std::string parse_cli(int argc, char** argv, CliOptions& out) {
                               ->type_name("M")
                               ->transform(Real(0.0, 1.0e9, "metres"))
                               ->group(constraints);
+  app.add_option("--events", out.events,
+                 "map changes in flight, each followed by a replan from where the vehicle is (JSON)")
+      ->type_name("FILE")
+      ->check(FileName())
+      ->group(constraints);
 
   const char* output = "Output";
   app.add_flag("--json", out.json, "print the result as one JSON object (else a summary)")

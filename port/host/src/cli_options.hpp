@@ -51,6 +51,8 @@ struct CliOptions {
   // (metres, needs a frame); 0 = none, -1: the metres option not given.
   double min_turn_radius = 0.0;
   double min_turn_radius_m = -1.0;
+  // Replanning (replan_events.hpp): --events FILE, empty: none.
+  std::string events;
   // Missions out (mission.hpp): --qgc-plan, --wpl, --mission-altitude, --takeoff, --land.
   std::string qgc_plan;
   std::string wpl;

@@ -20,6 +20,7 @@
 #include "mpso_host/flight_profile.hpp"
 #include "mpso_host/geodesy.hpp"
 #include "mpso_host/mission.hpp"
+#include "mpso_host/replan_events.hpp"
 #include "mpso_host/result.hpp"
 #include "mpso_host/scenario.hpp"
 #include "mpso_host/svg.hpp"
@@ -121,6 +122,16 @@ void print_summary(const mpso_host::CliOptions& opt, const mpso_host::Scenario& 
   } else {
     std::printf("time        %.2f ms planning, %.2f ms reachability proof\n", o.plan_ms, o.reach_ms);
   }
+  for (std::size_t k = 0; k < o.result.replans.size(); ++k) {
+    const mpso_host::ReplanRecord& r = o.result.replans[k];
+    std::printf("replan %-4zu at %.3g from (%d, %d, %d): %s", k + 1, r.at, r.from[0], r.from[1], r.from[2],
+                r.status.c_str());
+    if (r.status == "ok") {
+      std::printf(" (%s), length %s, %zu points, %u evaluations, %.2f ms", r.kind.c_str(), format_float(r.length).c_str(),
+                  r.waypoints.size(), r.evaluations, r.time_ms);
+    }
+    std::printf("\n");
+  }
   if (!o.result.waypoints.empty()) {
     std::printf("waypoints   %zu:", o.result.waypoints.size());
     for (std::size_t i = 0; i < o.result.waypoints.size(); ++i) {
@@ -195,7 +206,15 @@ int run(int argc, char** argv) {
   if (opt.waypoints > 0) params.waypoints = static_cast<std::uint16_t>(opt.waypoints);
   if (opt.max_iterations > 0) params.max_iterations = static_cast<std::uint16_t>(opt.max_iterations);
 
-  const mpso_host::RunRequest req{&scenario, params, opt.seed, clearance};
+  std::vector<mpso_host::ReplanEvent> events;
+  if (!opt.events.empty()) {
+    std::string text;
+    const std::string re = mpso_host::read_text_file(opt.events, text);
+    if (!re.empty()) return bad_input(re);
+    const std::string pe = mpso_host::parse_replan_events(text, opt.events, scenario.extent, events);
+    if (!pe.empty()) return bad_input(pe);
+  }
+  const mpso_host::RunRequest req{&scenario, params, opt.seed, clearance, opt.events.empty() ? nullptr : &events};
   mpso_host::RunOutcome outcome;
   if (!mpso_host::run_smallest(req, outcome)) {
     return bad_input("grid " + std::to_string(scenario.extent[0]) + "x" + std::to_string(scenario.extent[1]) + "x" +
@@ -256,12 +275,16 @@ int run(int argc, char** argv) {
   // Every output file is built first and written all or none.
   std::vector<std::pair<std::string, std::string>> files;
   if (!opt.svg.empty()) {
+    // The boxes the events added are drawn as obstacles too.
+    mpso_host::Scenario drawn = scenario;
+    for (std::size_t k = 0; k < events.size() && k < outcome.result.replans.size(); ++k)
+      for (const mpso::CellBox& b : events[k].add) drawn.boxes.push_back(b);
     mpso_host::SvgCaption caption{opt.preset, opt.seed, straight_line(scenario)};
     caption.max_climb_deg = params.max_climb_deg;
     caption.max_descent_deg = params.max_descent_deg;
     caption.max_turn_deg = params.max_turn_deg;
     caption.min_turn_radius = params.min_turn_radius;
-    files.emplace_back(opt.svg, mpso_host::render_svg(scenario, outcome.result, caption));
+    files.emplace_back(opt.svg, mpso_host::render_svg(events.empty() ? scenario : drawn, outcome.result, caption));
   }
   if (mission && st == mpso::Status::kOk) {
     mpso_host::MissionOptions mo;
@@ -287,7 +310,10 @@ int run(int argc, char** argv) {
     print_summary(opt, scenario, params, outcome);
     if (optimal > 0.0) std::printf("moving ai   optimal grid length %.8g\n", optimal);
   }
-  return st == mpso::Status::kOk ? kExitPath : kExitNoPath;
+  // With events: a path only when every replan has one.
+  bool replans_ok = outcome.result.replans.size() == events.size();
+  for (const mpso_host::ReplanRecord& r : outcome.result.replans) replans_ok = replans_ok && r.status == "ok";
+  return st == mpso::Status::kOk && replans_ok ? kExitPath : kExitNoPath;
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 
 #include "mpso/mpso.hpp"
 #include "mpso_host/capacities.hpp"
+#include "mpso_host/replan_events.hpp"
 #include "mpso_host/result.hpp"
 #include "mpso_host/scenario.hpp"
 
@@ -40,6 +41,7 @@ struct RunRequest {
   mpso::Params params{};
   std::uint32_t seed = 0;
   Clearance clearance{};
+  const std::vector<ReplanEvent>* events = nullptr;  // --events: replans after the plan
 };
 
 // Blocks the layers a clearance keeps free of the ground and the faces.
@@ -141,6 +143,61 @@ inline double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+inline const char* replan_kind_name(int kind) {
+  static const char* const kNames[] = {"none", "kept", "repaired", "widened"};
+  return kind >= 0 && kind < 4 ? kNames[kind] : "none";
+}
+
+// --events: for each event the vehicle's point at its fraction of the
+// current path, the grid edited, a replan from the cell holding the point
+// (seed as the plan's). Stops after a replan without a path.
+template <class Planner, class Grid>
+void run_events(const RunRequest& req, Planner& planner, Grid& grid, RunOutcome& out) {
+  out.result.has_replans = true;
+  for (const ReplanEvent& ev : *req.events) {
+    ReplanRecord rec;
+    rec.at = ev.at;
+    mpso::Vec3 pts[Planner::kMaxPathPoints];
+    const int n = mpso::best_points(planner, pts, Planner::kMaxPathPoints);
+    mpso::Vec3 at;
+    const int seg = mpso::segment_along(pts, n, static_cast<float>(ev.at), at);
+    const mpso::Cell from = mpso::cell_at(at);
+    rec.from[0] = from.x;
+    rec.from[1] = from.y;
+    rec.from[2] = from.z;
+    for (int i = 0; i <= seg && i < n; ++i) rec.flown.push_back({pts[i].x(), pts[i].y(), pts[i].z()});
+    rec.flown.push_back({at.x(), at.y(), at.z()});
+    // An added box grows by the clearance like the scenario's obstacles (a
+    // removed one does not shrink what the clearance grew around it).
+    const int grow = req.clearance.obstacles ? req.clearance.cells : 0;
+    const mpso::Cell e = grid.extent();
+    for (const mpso::CellBox& b : ev.add) {
+      const auto lo = [grow](int v) { return v - grow > 0 ? v - grow : 0; };
+      const auto hi = [grow](int v, int top) { return v + grow < top ? v + grow : top - 1; };
+      grid.fill_box(mpso::CellBox{{lo(b.min.x), lo(b.min.y), lo(b.min.z)},
+                                  {hi(b.max.x, e.x), hi(b.max.y, e.y), hi(b.max.z, e.z)}});
+    }
+    for (const mpso::CellBox& b : ev.remove) grid.fill_box(b, false);
+    const auto t0 = std::chrono::steady_clock::now();
+    const mpso::Status st = planner.replan(grid, from, req.seed);
+    rec.time_ms = ms_since(t0);
+    const mpso::Progress p = planner.progress();
+    rec.status = mpso::status_name(st);
+    rec.stop_reason = mpso::stop_reason_name(p.stop_reason);
+    rec.kind = replan_kind_name(static_cast<int>(planner.replan_kind()));
+    rec.evaluations = p.evaluations;
+    if (st == mpso::Status::kOk) {
+      rec.length = p.best.length;
+      for (int i = 0; i < planner.best_point_count(); ++i) {
+        const mpso::Vec3 q = planner.best_point(i);
+        rec.waypoints.push_back({q.x(), q.y(), q.z()});
+      }
+    }
+    out.result.replans.push_back(rec);
+    if (st != mpso::Status::kOk) break;
+  }
+}
+
 template <int NX, int NY, int NZ>
 RunOutcome run_on(const RunRequest& req) {
   RunOutcome out;
@@ -211,6 +268,7 @@ RunOutcome run_on(const RunRequest& req) {
       out.result.waypoints.push_back({q.x(), q.y(), q.z()});
     }
   }
+  if (req.events != nullptr && st == mpso::Status::kOk) run_events(req, planner, ws.grid, out);
   return out;
 }
 

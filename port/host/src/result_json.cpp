@@ -99,6 +99,16 @@ ojson lattice_value(float v) { return std::isfinite(v) ? number(static_cast<doub
 // To 1 us: timings are measurements, their last digits noise.
 ojson milliseconds(double ms) { return ojson(std::round(ms * 1000.0) / 1000.0); }
 
+ojson lattice_points(const std::vector<std::array<float, 3>>& pts) {
+  ojson list = ojson::array();
+  for (const auto& p : pts) {
+    ojson q = ojson::array();
+    for (const float c : p) q.push_back(lattice_value(c));
+    list.push_back(q);
+  }
+  return list;
+}
+
 ojson point_list(const std::vector<std::array<double, 3>>& pts) {
   ojson a = ojson::array();
   for (const auto& p : pts) {
@@ -163,15 +173,7 @@ std::string result_to_json(const PlanResult& r) {
   j["schema"] = kResultSchema;
   j["status"] = r.status;
   j["length"] = has_path ? float_value(r.length) : ojson(nullptr);
-  ojson wps = ojson::array();
-  if (has_path) {
-    for (const auto& p : r.waypoints) {
-      ojson q = ojson::array();
-      for (const float c : p) q.push_back(lattice_value(c));
-      wps.push_back(q);
-    }
-  }
-  j["waypoints"] = wps;
+  j["waypoints"] = has_path ? lattice_points(r.waypoints) : ojson::array();
   const std::vector<std::array<double, 3>> none;
   if (r.has_waypoints_m) j["waypoints_m"] = point_list(has_path ? r.waypoints_m : none);
   if (r.has_waypoints_geodetic) j["waypoints_geodetic"] = point_list(has_path ? r.waypoints_geodetic : none);
@@ -190,6 +192,24 @@ std::string result_to_json(const PlanResult& r) {
   j["limits"] = limits;
   j["tightest_turn_radius"] =
       r.tightest_radius >= 0.0 ? float_value(static_cast<float>(r.tightest_radius)) : ojson(nullptr);
+  if (r.has_replans) {
+    ojson replans = ojson::array();
+    for (const ReplanRecord& rp : r.replans) {
+      const bool ok = rp.status == "ok" && !rp.waypoints.empty();
+      ojson o = ojson::object();
+      o["at"] = number(rp.at);
+      o["from"] = ojson::array({rp.from[0], rp.from[1], rp.from[2]});
+      o["status"] = rp.status;
+      o["stop_reason"] = rp.stop_reason;
+      o["kind"] = rp.kind;
+      o["length"] = ok ? float_value(rp.length) : ojson(nullptr);
+      o["waypoints"] = ok ? lattice_points(rp.waypoints) : ojson::array();
+      o["evaluations"] = rp.evaluations;
+      o["time_ms"] = milliseconds(rp.time_ms);
+      replans.push_back(o);
+    }
+    j["replans"] = replans;
+  }
   ojson timings = ojson::object();
   timings["plan_ms"] = milliseconds(r.plan_ms);
   timings["reach_ms"] = milliseconds(r.reach_ms);

@@ -794,6 +794,30 @@ std::string field_runs(const Plane& pl, int nx, int ny, int block, const Value& 
   return o;
 }
 
+// A polyline of points in a flat view's plane.
+std::string flat_polyline(const Plane& pl, const std::vector<std::array<float, 3>>& pts, int ax, int ay) {
+  std::string d;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    d += (i == 0 ? "M" : "L") + num(pl.px(static_cast<double>(pts[i][static_cast<std::size_t>(ax)]))) + " " +
+         num(pl.py(static_cast<double>(pts[i][static_cast<std::size_t>(ay)])));
+  }
+  return d;
+}
+
+// mpso-plan --events: each replan's flown part (dark, under), its new path
+// (blue) and the vehicle where the change became known; the first plan's
+// path stays drawn, so the old path ahead of each vehicle shows too.
+std::string flat_replans(const Plane& pl, const PlanResult& r, int ax, int ay) {
+  std::string o;
+  for (const ReplanRecord& rp : r.replans) {
+    if (rp.flown.size() >= 2) o += "<path class=\"flown\" d=\"" + flat_polyline(pl, rp.flown, ax, ay) + "\"/>\n";
+    if (rp.waypoints.size() >= 2) o += "<path class=\"replan\" d=\"" + flat_polyline(pl, rp.waypoints, ax, ay) + "\"/>\n";
+    const int from[3] = {rp.from[0], rp.from[1], rp.from[2]};
+    o += "<circle cx=\"" + num(pl.px(from[ax])) + "\" cy=\"" + num(pl.py(from[ay])) + "\" r=\"4.5\" class=\"vehicle\"/>\n";
+  }
+  return o;
+}
+
 std::string flat_path(const Plane& pl, const PlanResult& r, int ax, int ay, const Scenario& s, double mark_r) {
   std::string o;
   if (r.waypoints.size() >= 2) {
@@ -808,6 +832,7 @@ std::string flat_path(const Plane& pl, const PlanResult& r, int ax, int ay, cons
            num(pl.py(static_cast<double>(r.waypoints[i][static_cast<std::size_t>(ay)]))) + "\" r=\"3.2\" class=\"wp\"/>\n";
     }
   }
+  o += flat_replans(pl, r, ax, ay);
   const int sc[3] = {s.start.x, s.start.y, s.start.z}, gc[3] = {s.goal.x, s.goal.y, s.goal.z};
   o += endpoint_marks(pl.px(sc[ax]), pl.py(sc[ay]), pl.px(gc[ax]), pl.py(gc[ay]), mark_r);
   return o;
@@ -1340,12 +1365,21 @@ constexpr const char* kStyle =
     "path.climbwarn{stroke:#e66101;stroke-width:3.6;fill:none}circle.climbwarn,.turnwarn{fill:#e66101;stroke:#fff;stroke-width:1}\n"
     "</style>\n";
 
+// Only in a picture with replans, so that every other picture stays the same bytes.
+constexpr const char* kReplanStyle =
+    "<style>\n"
+    ".flown{stroke:#333;stroke-width:5;stroke-linecap:round;stroke-linejoin:round;fill:none;opacity:0.55}\n"
+    ".replan{stroke:#2166ac;stroke-width:2.6;stroke-linecap:round;stroke-linejoin:round;fill:none}\n"
+    ".vehicle{fill:#2166ac;stroke:#fff;stroke-width:1.5}\n"
+    "</style>\n";
+
 }  // namespace
 
 std::string render_svg(const Scenario& s, const PlanResult& r, const SvgCaption& cap) {
   std::string o = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(kWidth) + "\" height=\"" + num(kHeight) +
                   "\" viewBox=\"0 0 " + num(kWidth) + " " + num(kHeight) + "\">\n";
   o += kStyle;
+  if (!r.replans.empty()) o += kReplanStyle;
   o += "<rect width=\"100%\" height=\"100%\" fill=\"#f3f4f6\"/>\n";
   std::string headline = s.name + " \u2014 MPSO, preset " + cap.preset + ", seed " + std::to_string(cap.seed);
   headline += r.status == "ok" ? " \u2014 length " + num(static_cast<double>(r.length), 3) : " \u2014 " + r.status;

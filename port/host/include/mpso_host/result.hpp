@@ -26,6 +26,11 @@
 //   "tightest_turn_radius" cells: the largest fillet radius that fits at the path's tightest corner (each
 //                         corner's R with R tan(theta / 2) = half of its shorter straight run), null
 //                         without a path or a corner
+//   "replans"             [--events only] one object per event, in order: {"at": F, "from": [x, y, z] the
+//                         vehicle's cell, "status", "stop_reason", "kind": "kept"|"repaired"|"widened"|"none"
+//                         (Planner::Replan; "none": refused), "length" (null without a path), "waypoints"
+//                         (from the vehicle's cell centre to the goal; [] without a path), "evaluations",
+//                         "time_ms"}; the events after a replan without a path are not run
 //   "timings"             {"plan_ms": t, "reach_ms": t}: planner start + search, the separate reachability
 //                         proof (0 when the preset's guide wave is the proof), milliseconds to 1 us. The only
 //                         key that differs between two runs with the same input; always last.
@@ -59,6 +64,20 @@ namespace mpso_host {
 // The "schema" value: bumped when a key changes meaning or disappears.
 inline constexpr const char* kResultSchema = "mpso-result/1";
 
+// One replan of mpso-plan --events (replan_events.hpp).
+struct ReplanRecord {
+  double at = 0.0;                              // the event's fraction of the path
+  int from[3] = {0, 0, 0};                      // the vehicle's cell
+  std::string status;                           // mpso::status_name()
+  std::string stop_reason = "none";             // mpso::stop_reason_name()
+  std::string kind = "none";                    // kept, repaired, widened; none when refused
+  float length = 0.0F;                          // only meaningful when status is "ok"
+  std::vector<std::array<float, 3>> waypoints;  // the vehicle's cell centre .. the goal; empty unless "ok"
+  std::vector<std::array<float, 3>> flown;      // not in the JSON: the path flown since the last plan (the SVG)
+  std::uint32_t evaluations = 0;
+  double time_ms = 0.0;
+};
+
 // gbest after an iteration (iteration 0 = after the swarm's initialisation).
 struct ConvergenceSample {
   std::uint32_t iteration;
@@ -91,6 +110,8 @@ struct PlanResult {
   double tightest_radius = -1.0;             // cells (flight_profile.hpp); < 0: no path or no corner
   double plan_ms = 0.0;
   double reach_ms = 0.0;
+  bool has_replans = false;             // --events given: the key is printed
+  std::vector<ReplanRecord> replans;
 };
 
 // The shortest decimal that reads back (strtof) to the same float, in plain
