@@ -165,10 +165,11 @@ TEST_CASE("replan: a goal walled in after the plan is proven unreachable") {
 }
 
 TEST_CASE("replan: refusals have their own status and leave no path") {
-  static Planner fresh;
   load_world();
-  CHECK(fresh.replan_start(g_grid, kStart, 1U) == mpso::Status::kNoEarlierSearch);
-  CHECK(fresh.best_point_count() == 2);
+  // A refused start leaves nothing to replan from (as a planner never used).
+  CHECK(g_planner.start(g_grid, kStart, kStart, mpso::tuned_preset(), 1U, &g_guide) == mpso::Status::kStartEqualsGoal);
+  CHECK(g_planner.replan_start(g_grid, kStart, 1U) == mpso::Status::kNoEarlierSearch);
+  CHECK(g_planner.best_point_count() == 2);
   const mpso::Params params = mpso::tuned_preset();
   const mpso::Cell from = plan_and_fly(params);
   CHECK(g_planner.replan_start(g_grid, mpso::Cell{20, 0, 0}, 1U) == mpso::Status::kStartOutsideGrid);

@@ -10,7 +10,8 @@
 // the length in decimal to 9 significant digits and as its bits. With flight
 // limits (preset tuned-limits: 40/30/75, the guide scratch and the
 // flight-limit lattice's store lent) on paper-env2 and on a 25^3 world of two
-// walls whose windows only a climb in turns between them joins.
+// walls whose windows only a climb in turns between them joins. Then the
+// replan rows (replan_rows()).
 #include <cstdint>
 
 #include "decimal.h"
@@ -51,6 +52,62 @@ mpso::Params limited() {
 }
 
 void print(const char* s) { platform_write(s); }
+void kv(const char* k, std::uint64_t v);
+
+// One measured plan's line: "bench env=... preset=... scratch=... seed=...".
+void report(const char* env, const char* preset, bool scratch, std::uint32_t seed, mpso::Status s,
+            std::uint64_t count, std::size_t stack) {
+  const mpso::Progress pr = g_planner.progress();
+  print("bench env=");
+  print(env);
+  print(" preset=");
+  print(preset);
+  kv("scratch", scratch ? 1U : 0U);
+  kv("seed", seed);
+  print(" status=");
+  print(mpso::status_name(s));
+  kv("count", count);
+  kv("iterations", pr.iteration);
+  kv("evaluations", pr.evaluations);
+  char buf[mpso_bench::kDecimalBuffer];
+  mpso_bench::fmt_float_decimal(buf, g_planner.best_cost().length);
+  print(" length=");
+  print(buf);
+  fmt_hex32(buf, fmt_float_bits(g_planner.best_cost().length));
+  print(" length_bits=");
+  print(buf);
+  kv("stack", stack);
+  print("\n");
+}
+
+// Replanning (issue 18): paper-env2 planned (tuned + guide), the vehicle at
+// 30 % of the path, a 7x7x7 box centred on the path at 55 %; the replan from
+// the vehicle's cell ("tuned-replan"), then a cold plan from that cell on the
+// same grid ("tuned-cold"). Both measured; the box and the cell outside.
+int replan_rows(std::uint32_t seed) {
+  mpso::load_environment(mpso::kPaperEnv2, g_grid);
+  const mpso::Params params = mpso::tuned_preset();
+  if (g_planner.plan(g_grid, mpso::kPaperEnv2.start, mpso::kPaperEnv2.goal, params, seed, &g_scratch) !=
+      mpso::Status::kOk)
+    return 1;
+  mpso::Vec3 pts[Planner::kMaxPathPoints];
+  const int n = mpso::best_points(g_planner, pts, Planner::kMaxPathPoints);
+  const mpso::Cell from = mpso::cell_at(mpso::point_along(pts, n, 0.3F));
+  const mpso::Cell c = mpso::cell_at(mpso::point_along(pts, n, 0.55F));
+  g_grid.fill_box(mpso::CellBox{{c.x - 3, c.y - 3, c.z - 3}, {c.x + 3, c.y + 3, c.z + 3}});
+  platform_stack_paint();
+  std::uint64_t t0 = platform_counter();
+  mpso::Status s = g_planner.replan(g_grid, from, seed);
+  std::uint64_t t1 = platform_counter();
+  report("paper-env2", "tuned-replan", true, seed, s, t1 - t0, platform_stack_used());
+  int failures = s == mpso::Status::kOk ? 0 : 1;
+  platform_stack_paint();
+  t0 = platform_counter();
+  s = g_planner.plan(g_grid, from, mpso::kPaperEnv2.goal, params, seed, &g_scratch);
+  t1 = platform_counter();
+  report("paper-env2", "tuned-cold", true, seed, s, t1 - t0, platform_stack_used());
+  return failures + (s == mpso::Status::kOk ? 0 : 1);
+}
 void kv(const char* k, std::uint64_t v) {
   print(" ");
   print(k);
@@ -113,32 +170,15 @@ int main(int argc, char** argv) {
         const mpso::Status s = g_planner.plan(g_grid, start, goal, p.params, seed, p.scratch ? &g_scratch : nullptr,
                                               p.fly ? g_fly.get() : nullptr);
         const std::uint64_t t1 = platform_counter();
-        const std::size_t stack = platform_stack_used();
-        const mpso::Progress pr = g_planner.progress();
-        print("bench env=");
-        print(env.name);
-        print(" preset=");
-        print(p.name);
-        kv("scratch", p.scratch ? 1U : 0U);
-        kv("seed", seed);
-        print(" status=");
-        print(mpso::status_name(s));
-        kv("count", t1 - t0);
-        kv("iterations", pr.iteration);
-        kv("evaluations", pr.evaluations);
-        char buf[mpso_bench::kDecimalBuffer];
-        mpso_bench::fmt_float_decimal(buf, g_planner.best_cost().length);
-        print(" length=");
-        print(buf);
-        fmt_hex32(buf, fmt_float_bits(g_planner.best_cost().length));
-        print(" length_bits=");
-        print(buf);
-        kv("stack", stack);
-        print("\n");
+        report(env.name, p.name, p.scratch, seed, s, t1 - t0, platform_stack_used());
         ++plans;
         if (s != mpso::Status::kOk) ++failures;
       }
     }
+  }
+  for (std::uint32_t seed = 1; seed <= seeds; ++seed) {
+    failures += replan_rows(seed);
+    plans += 2;
   }
   print("bench-done");
   kv("plans", static_cast<std::uint64_t>(plans));

@@ -9,7 +9,8 @@
 # Rows: the paper preset, the tuned preset alone (scratch=0), the tuned
 # preset with the guide scratch lent (scratch=1, the default configuration),
 # and tuned-limits (40/30/75 with the flight-limit lattice's store) on
-# paper-env2 and a 25^3 climbing-walls world.
+# paper-env2 and a 25^3 climbing-walls world; tuned-replan and tuned-cold: a
+# replan after a box across the path of paper-env2 against a cold plan.
 # These are retired instructions in qemu, NOT cycles on silicon.
 #   MPSO_BENCH_TARGETS       instruction-count targets (bare metal, mps2 boards)
 #   MPSO_BENCH_SIZE_TARGETS  targets whose sizes are reported
@@ -186,6 +187,30 @@ done
           printf "| %s: solved, instructions, stack <= 2 KiB | %d of %d ok, %.0f instructions mean, %d B stack | %s |\n",
                  e, ok[e], n[e], c[e] / n[e], st[e], verdict(st[e] <= 2048 && ok[e] == n[e])
         }
+      }' "$tmp/cortex-m4f.txt"
+  fi
+  if [ -f "$tmp/cortex-m4f.txt" ]; then
+    echo
+    echo "## Replanning (Cortex-M4F, paper-env2, tuned + scratch)"
+    echo
+    echo "After the plan, the vehicle at 30 % of the path and a 7x7x7 box centred on the path at 55 %:"
+    echo "\`replan()\` from the vehicle's cell (tuned-replan) against a cold \`plan()\` from that cell on the same"
+    echo "grid (tuned-cold), seeds 1-5; the determinism digest holds the same replan on every target."
+    echo
+    awk '
+      /^bench env=paper-env2 preset=tuned-(replan|cold) / {
+        for (i = 2; i <= NF; ++i) { split($i, kv, "="); v[kv[1]] = kv[2] }
+        p = v["preset"]; n[p]++; c[p] += v["count"]; ok[p] += (v["status"] == "ok"); len[p] += v["length"]
+        if (v["stack"] > st[p]) st[p] = v["stack"]
+      }
+      function verdict(b) { return b ? "met" : "**not met**" }
+      END {
+        r = c["tuned-replan"] / n["tuned-replan"]; k = c["tuned-cold"] / n["tuned-cold"]
+        printf "| bar | measured | verdict |\n|---|---:|---|\n"
+        printf "| replan <= 0.25 x the cold plan'"'"'s instructions | %.0f against %.0f mean: %.3f x (lengths %.3f and %.3f; %d and %d of %d ok; stack %d B) | %s |\n",
+               r, k, r / k, len["tuned-replan"] / n["tuned-replan"], len["tuned-cold"] / n["tuned-cold"],
+               ok["tuned-replan"], ok["tuned-cold"], n["tuned-replan"], st["tuned-replan"],
+               verdict(r <= 0.25 * k && ok["tuned-replan"] == n["tuned-replan"])
       }' "$tmp/cortex-m4f.txt"
   fi
   if [ "${MPSO_BENCH_PROFILE:-1}" = "1" ] && echo " $count_targets " | grep -q " cortex-m4f "; then
