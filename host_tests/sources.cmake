@@ -10,4 +10,5 @@ set(MPSO_CORE_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/test_repair.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_flight_limits.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_replan.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/support/suite_planner.cpp
 )

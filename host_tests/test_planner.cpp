@@ -10,6 +10,7 @@
 
 #include "mpso/mpso.hpp"
 #include "support/planner_path_check.hpp"
+#include "support/suite_planner.hpp"
 #include "support/path_validator.hpp"
 
 #ifndef MPSO_TEST_SEEDS
@@ -18,16 +19,16 @@
 
 namespace {
 
-using Grid = mpso::OccupancyGrid<25, 25, 25>;
-using Planner = mpso::Planner<Grid, 10, 8>;
+using Grid = mpso_test::SuiteGrid;
+using Planner = mpso_test::SuitePlanner;
 
 // Static storage: the planner and grids are too big for a target's test stack.
-Grid g_grid;
+Grid& g_grid = mpso_test::g_suite_grid;
 mpso::ReachScratch<Grid> g_scratch;
 // One guide scratch for every test that lends one: the suite also runs on a
 // 128 KB target (stm32f405), where a copy per test does not fit.
-Planner::Scratch g_guide_scratch;
-Planner g_planner;
+Planner::Scratch& g_guide_scratch = mpso_test::g_suite_guide;
+Planner& g_planner = mpso_test::g_suite_planner;
 Planner g_other;
 
 using mpso_test::Checked;

@@ -10,17 +10,17 @@
 
 #include "mpso/mpso.hpp"
 #include "support/planner_path_check.hpp"
+#include "support/suite_planner.hpp"
 
 namespace {
 
-// Small types and one planner: the suite also runs on a 128 KB target
-// (stm32f405), beside test_planner.cpp's.
-using Grid = mpso::OccupancyGrid<16, 16, 16>;
-using Planner = mpso::Planner<Grid, 10, 10>;
+// The suite's one planner (suite_planner.hpp), on a 16^3 extent.
+using Grid = mpso_test::SuiteGrid;
+using Planner = mpso_test::SuitePlanner;
 
-Grid g_grid;
-Planner::Scratch g_guide;
-Planner g_planner;
+Grid& g_grid = mpso_test::g_suite_grid;
+Planner::Scratch& g_guide = mpso_test::g_suite_guide;
+Planner& g_planner = mpso_test::g_suite_planner;
 
 const mpso::Cell kStart{1, 1, 1};
 const mpso::Cell kGoal{14, 13, 12};

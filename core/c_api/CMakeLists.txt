@@ -21,7 +21,7 @@ set(MPSO_C_GRID_Z 25 CACHE STRING "C API grid capacity along z, cells")
 set(MPSO_C_MAX_PARTICLES 10 CACHE STRING "C API particles per planner")
 set(MPSO_C_MAX_WAYPOINTS 8 CACHE STRING "C API waypoint capacity per particle")
 set(MPSO_C_INSTANCES 2 CACHE STRING "C API planner instances")
-# The lattice store costs 3 bytes a cell and 32 a state per instance: none by
+# The lattice store costs 3 bytes a cell and some 35 a state per instance: none by
 # default on targets (the STM32F405's 128 KB hold two instances without it).
 if(CMAKE_CROSSCOMPILING)
   set(mpso_c_flyable_default 0)
@@ -29,7 +29,7 @@ else()
   set(mpso_c_flyable_default 4096)
 endif()
 set(MPSO_C_FLYABLE_NODES ${mpso_c_flyable_default} CACHE STRING
-    "C API flight-limit lattice states per instance (32 bytes each; 0 = none)")
+    "C API flight-limit lattice states per instance (about 35 bytes each; 0 = none)")
 target_compile_definitions(mpso_c PUBLIC
   MPSO_C_GRID_X=${MPSO_C_GRID_X} MPSO_C_GRID_Y=${MPSO_C_GRID_Y} MPSO_C_GRID_Z=${MPSO_C_GRID_Z}
   MPSO_C_MAX_PARTICLES=${MPSO_C_MAX_PARTICLES} MPSO_C_MAX_WAYPOINTS=${MPSO_C_MAX_WAYPOINTS}

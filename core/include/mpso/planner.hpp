@@ -301,7 +301,7 @@ class Planner {
         case Phase::kRefine:
           ++evaluations_;  // one refinement trial
           refiner_.refine(eval_, gbest_, gbest_cost_, cursor_);
-          if (++cursor_ == waypoints()) finish_iteration_work(true);
+          if (++cursor_ >= refine_stop()) finish_iteration_work(true);
           break;
         case Phase::kGuide:
           if (!guide_.grow(start_cell_)) finish_guide();
@@ -587,7 +587,7 @@ class Planner {
   }
 
   void finish_iteration_work(bool count_iteration) {
-    cursor_ = 0;
+    cursor_ = refine_begin();
     phase_ = Phase::kSwarm;
     if (count_iteration) ++iteration_;
     // The error factor measures the progress of free paths: of their excess
@@ -611,7 +611,7 @@ class Planner {
                stall_reference_ < 0.0F) {
       stall_reference_ = measure;
       stall_since_ = iteration_;
-    } else if (params_.stop_on_error_factor && iteration_ - stall_since_ >= params_.stall_iterations) {
+    } else if (params_.stop_on_error_factor && iteration_ - stall_since_ >= stall_window()) {
       finish(StopReason::kConverged);
       return;
     }
@@ -682,34 +682,67 @@ class Planner {
       finish(StopReason::kProvenUnreachable);  // the goal's side of the cut does not reach the vehicle's
       return;
     }
-    Vec3 path[static_cast<std::size_t>(MaxWaypoints)];
-    int n = 0;
-    bool fits = !guide_.over_capacity();
-    const auto put = [&](const Vec3& p) {
-      if (n > 0 && path[n - 1] == p) return;
-      if (n == MaxWaypoints) fits = false;
-      else path[n++] = p;
-    };
-    for (int i = 1; i <= detour_from_; ++i) put(ahead_.col(i));
-    if (detour_from_ > 0) put(cell_centre(before));
-    for (int i = 0; i < m; ++i) put(turns[i]);
-    if (detour_to_ < ahead_count_ - 1) {
-      put(cell_centre(after));
-      for (int i = detour_to_; i < ahead_count_ - 1; ++i) put(ahead_.col(i));
-    }
-    if (n > 0 && path[n - 1] == eval_.goal()) --n;
-    if (!fits) {
+    if (guide_.over_capacity()) {
       widen();
       return;
     }
-    if (n > waypoints()) eval_.set_waypoints(n);
-    spread_along(path, n, gbest_);
+    // Start, the kept points before the cut, the detour from the cell
+    // before it to the cell after it, the kept points after it, the goal.
+    Vec3 path[2U * static_cast<std::size_t>(MaxWaypoints) + 4U];
+    int n = 0;
+    const auto put = [&](const Vec3& p) {
+      if (n == 0 || !(path[n - 1] == p)) path[n++] = p;
+    };
+    put(eval_.start());
+    for (int i = 1; i <= detour_from_; ++i) put(ahead_.col(i));
+    put(cell_centre(before));
+    for (int i = 0; i < m; ++i) put(turns[i]);
+    put(cell_centre(after));
+    for (int i = detour_to_; i < ahead_count_; ++i) put(ahead_.col(i));
+    // Over the capacity: drop the points the path can do without (from the
+    // last kept point the segment past them is free), first to last.
+    if (n - 2 > MaxWaypoints) {
+      int kept = 1;
+      for (int i = 1; i + 1 < n; ++i) {
+        if (n - 1 - i + kept - 1 > MaxWaypoints && segment_free(eval_.grid(), path[kept - 1], path[i + 1])) continue;
+        path[kept++] = path[i];
+      }
+      path[kept++] = path[n - 1];
+      n = kept;
+      if (n - 2 > MaxWaypoints) {
+        widen();
+        return;
+      }
+    }
+    if (n - 2 > waypoints()) eval_.set_waypoints(n - 2);
+    spread_along(path + 1, n - 2, gbest_);
     ++evaluations_;
     gbest_cost_ = eval_.evaluate(gbest_);
     begin_refining();
+    // Only the detour and kDetourMargin waypoints on either side are refined (the
+    // kept parts were refined by the last search): from the cell before the
+    // cut to the cell after it, where they are still waypoints.
+    int lo = 0, hi = waypoints() - 1;
+    const Vec3 from_centre = cell_centre(before), to_centre = cell_centre(after);
+    for (int j = 0; j < waypoints(); ++j)
+      if (Vec3(gbest_.col(j)) == from_centre) {
+        lo = j;
+        break;
+      }
+    for (int j = waypoints() - 1; j >= 0; --j)
+      if (Vec3(gbest_.col(j)) == to_centre) {
+        hi = j;
+        break;
+      }
+    refine_first_ = lo > kDetourMargin ? lo - kDetourMargin : 0;
+    refine_end_ = hi + 1 + kDetourMargin < waypoints() ? hi + 1 + kDetourMargin : waypoints();
+    if (refine_first_ >= refine_end_) refine_first_ = 0;
+    cursor_ = refine_first_;
   }
   void begin_refining() {
     repairing_ = true;
+    refine_first_ = 0;
+    refine_end_ = waypoints();
     refiner_.reset();
     stall_reference_ = -1.0F;
     stall_since_ = iteration_;
@@ -717,6 +750,17 @@ class Planner {
     cursor_ = 0;
     phase_ = Phase::kRefine;
   }
+  // The error factor's window: a replan's refinement starts from a path
+  // refined once already, so it stops after kReplanStall iterations without
+  // progress (or the params' window, when shorter).
+  static constexpr std::uint16_t kReplanStall = 5;
+  static constexpr int kDetourMargin = 2;  // waypoints refined on either side of a detour
+  std::uint16_t stall_window() const {
+    return repairing_ && params_.stall_iterations > kReplanStall ? kReplanStall : params_.stall_iterations;
+  }
+  // The waypoints one refinement iteration visits: all, or a replan's detour.
+  int refine_begin() const { return repairing_ ? refine_first_ : 0; }
+  int refine_stop() const { return repairing_ ? refine_end_ : waypoints(); }
 
   // The replan widens to a full plan from the vehicle's cell (the work so
   // far stays counted).
@@ -856,6 +900,8 @@ class Planner {
   int detour_from_ = 0;
   int detour_to_ = 0;
   bool repairing_ = false;  // the detour's path is refined (refine_only)
+  int refine_first_ = 0;    // while repairing_: the waypoints refined, [refine_first_, refine_end_)
+  int refine_end_ = 0;
   std::uint32_t seed_ = 0;
   int fly_turns_ = 0;
   PointStore<MaxWaypoints> fly_route_{};  // the lattice route's turning points, fly_turns_ of them
