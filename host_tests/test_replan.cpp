@@ -74,118 +74,122 @@ mpso::Cell plan_and_fly(const mpso::Params& params) {
 
 }  // namespace
 
-TEST_CASE("replan: a change away from the path keeps the path ahead, only refined") {
-  const mpso::Params params = mpso::tuned_preset();
-  const mpso::Cell from = plan_and_fly(params);
-  mpso::Vec3 old_path[Planner::kMaxPathPoints];
-  const int old_count = mpso::best_points(g_planner, old_path, Planner::kMaxPathPoints);
-  g_grid.fill_box(mpso::CellBox{{13, 1, 1}, {14, 2, 2}});  // far from the path
-  CHECK(g_planner.replan(g_grid, from, 2U) == mpso::Status::kOk);
-  CHECK(g_planner.replan_kind() == Planner::Replan::kKept);
-  CHECK(g_planner.progress().stop_reason == mpso::StopReason::kPathStillFree);
-  // Refinement trials only: n per iteration, no particle, no wave.
-  CHECK(g_planner.progress().evaluations <= 2U + static_cast<std::uint32_t>(g_planner.waypoints()) *
-                                                     g_planner.progress().iteration);
-  const mpso_test::Checked c = mpso_test::check_planner_path(g_grid, g_planner, from, kGoal);
-  CAPTURE(c.why);
-  CHECK(c.valid);
-  // Kept: every point of the new path within 2 cells of the old one.
-  for (int i = 0; i < g_planner.best_point_count(); ++i) {
-    const mpso::Vec3 p = g_planner.best_point(i);
-    const int k = mpso::nearest_segment(old_path, old_count, p);
-    CHECK((p - mpso::nearest_on_segment(p, old_path[k], old_path[k + 1])).norm() <= 2.0F);
-  }
-}
-
-TEST_CASE("replan: a box across the path ahead is avoided by a detour, about as short as a cold plan") {
-  const mpso::Params params = mpso::tuned_preset();
-  const mpso::Cell from = plan_and_fly(params);
-  const mpso::CellBox box = box_around(mpso::cell_at(point_at(g_planner, 0.55F)), 2);
-  g_grid.fill_box(box);
-  REQUIRE_FALSE(g_grid.blocked(from));
-  CHECK(g_planner.replan(g_grid, from, 2U) == mpso::Status::kOk);
-  CHECK(g_planner.replan_kind() == Planner::Replan::kRepaired);
-  const mpso_test::Checked c = mpso_test::check_planner_path(g_grid, g_planner, from, kGoal);
-  CAPTURE(c.why);
-  CHECK(c.valid);
-  const float replanned = g_planner.best_cost().length;
-  REQUIRE(g_planner.plan(g_grid, from, kGoal, params, 2U, &g_guide) == mpso::Status::kOk);  // cold, the same cell
-  // Within 10 % on this small world (the bar, 5 % on 64^3 cities, is bench/replan/run.py's).
-  CHECK(replanned <= 1.10F * g_planner.best_cost().length);
-}
-
-TEST_CASE("replan: stepped or in one call, the same bits") {
-  const mpso::Params params = mpso::tuned_preset();
-  const mpso::Cell from = plan_and_fly(params);
-  const mpso::CellBox box = box_around(mpso::cell_at(point_at(g_planner, 0.55F)), 2);
-  g_grid.fill_box(box);
-  REQUIRE(g_planner.replan(g_grid, from, 3U) == mpso::Status::kOk);
-  const Saved one_call = save(g_planner);
-  // The same first plan again, then the replan in steps of one unit.
-  load_world();
-  REQUIRE(g_planner.plan(g_grid, kStart, kGoal, params, 1U, &g_guide) == mpso::Status::kOk);
-  g_grid.fill_box(box);
-  REQUIRE(g_planner.replan_start(g_grid, from, 3U) == mpso::Status::kOk);
-  mpso::Status s = mpso::Status::kRunning;
-  for (int i = 0; i < 1000000 && s == mpso::Status::kRunning; ++i) s = g_planner.step(1U);
-  CHECK(s == mpso::Status::kOk);
-  CHECK(same_bits(one_call, g_planner));
-}
-
-TEST_CASE("replan: without a guide scratch the replan widens to a full plan") {
-  const mpso::Params params = mpso::tuned_preset();
-  load_world();
-  REQUIRE(g_planner.plan(g_grid, kStart, kGoal, params, 1U) == mpso::Status::kOk);
-  const mpso::Cell from = mpso::cell_at(point_at(g_planner, 0.3F));
-  const mpso::CellBox box = box_around(mpso::cell_at(point_at(g_planner, 0.55F)), 2);
-  g_grid.fill_box(box);
-  REQUIRE_FALSE(g_grid.blocked(from));
-  const mpso::Status s = g_planner.replan(g_grid, from, 2U);
-  CHECK(g_planner.replan_kind() == Planner::Replan::kWidened);
-  if (s == mpso::Status::kOk) {
+// One test case: doctest registers each case on the heap at start-up, and
+// the STM32F405 image has little heap left beside the suite's statics.
+TEST_CASE("replan after the map changed") {
+  SUBCASE("a change away from the path keeps the path ahead, only refined") {
+    const mpso::Params params = mpso::tuned_preset();
+    const mpso::Cell from = plan_and_fly(params);
+    mpso::Vec3 old_path[Planner::kMaxPathPoints];
+    const int old_count = mpso::best_points(g_planner, old_path, Planner::kMaxPathPoints);
+    g_grid.fill_box(mpso::CellBox{{13, 1, 1}, {14, 2, 2}});  // far from the path
+    CHECK(g_planner.replan(g_grid, from, 2U) == mpso::Status::kOk);
+    CHECK(g_planner.replan_kind() == Planner::Replan::kKept);
+    CHECK(g_planner.progress().stop_reason == mpso::StopReason::kPathStillFree);
+    // Refinement trials only: n per iteration, no particle, no wave.
+    CHECK(g_planner.progress().evaluations <= 2U + static_cast<std::uint32_t>(g_planner.waypoints()) *
+                                                       g_planner.progress().iteration);
     const mpso_test::Checked c = mpso_test::check_planner_path(g_grid, g_planner, from, kGoal);
     CAPTURE(c.why);
     CHECK(c.valid);
-  } else {
-    CHECK(s == mpso::Status::kNoPathFound);  // the swarm alone, as a cold plan without scratch would
+    // Kept: every point of the new path within 2 cells of the old one.
+    for (int i = 0; i < g_planner.best_point_count(); ++i) {
+      const mpso::Vec3 p = g_planner.best_point(i);
+      const int k = mpso::nearest_segment(old_path, old_count, p);
+      CHECK((p - mpso::nearest_on_segment(p, old_path[k], old_path[k + 1])).norm() <= 2.0F);
+    }
   }
-}
 
-TEST_CASE("replan: a goal walled in after the plan is proven unreachable") {
-  const mpso::Params params = mpso::tuned_preset();
-  const mpso::Cell from = plan_and_fly(params);
-  // A shell around the goal, the goal's cell left free.
-  g_grid.fill_box(mpso::CellBox{{kGoal.x - 2, kGoal.y - 2, kGoal.z - 2}, {kGoal.x + 1, kGoal.y + 2, kGoal.z + 2}});
-  g_grid.fill_box(mpso::CellBox{{kGoal.x - 1, kGoal.y - 1, kGoal.z - 1}, {kGoal.x, kGoal.y + 1, kGoal.z + 1}}, false);
-  REQUIRE_FALSE(g_grid.blocked(kGoal));
-  CHECK(g_planner.replan(g_grid, from, 2U) == mpso::Status::kUnreachable);
-  CHECK(g_planner.progress().stop_reason == mpso::StopReason::kProvenUnreachable);
-  static mpso::ReachScratch<Grid> reach;
-  CHECK(mpso::check_reachable(g_grid, from, kGoal, reach) == mpso::Status::kUnreachable);
-}
+  SUBCASE("a box across the path ahead is avoided by a detour, about as short as a cold plan") {
+    const mpso::Params params = mpso::tuned_preset();
+    const mpso::Cell from = plan_and_fly(params);
+    const mpso::CellBox box = box_around(mpso::cell_at(point_at(g_planner, 0.55F)), 2);
+    g_grid.fill_box(box);
+    REQUIRE_FALSE(g_grid.blocked(from));
+    CHECK(g_planner.replan(g_grid, from, 2U) == mpso::Status::kOk);
+    CHECK(g_planner.replan_kind() == Planner::Replan::kRepaired);
+    const mpso_test::Checked c = mpso_test::check_planner_path(g_grid, g_planner, from, kGoal);
+    CAPTURE(c.why);
+    CHECK(c.valid);
+    const float replanned = g_planner.best_cost().length;
+    REQUIRE(g_planner.plan(g_grid, from, kGoal, params, 2U, &g_guide) == mpso::Status::kOk);  // cold, the same cell
+    // Within 10 % on this small world (the bar, 5 % on 64^3 cities, is bench/replan/run.py's).
+    CHECK(replanned <= 1.10F * g_planner.best_cost().length);
+  }
 
-TEST_CASE("replan: refusals have their own status and leave no path") {
-  load_world();
-  // A refused start leaves nothing to replan from (as a planner never used).
-  CHECK(g_planner.start(g_grid, kStart, kStart, mpso::tuned_preset(), 1U, &g_guide) == mpso::Status::kStartEqualsGoal);
-  CHECK(g_planner.replan_start(g_grid, kStart, 1U) == mpso::Status::kNoEarlierSearch);
-  CHECK(g_planner.best_point_count() == 2);
-  const mpso::Params params = mpso::tuned_preset();
-  const mpso::Cell from = plan_and_fly(params);
-  CHECK(g_planner.replan_start(g_grid, mpso::Cell{20, 0, 0}, 1U) == mpso::Status::kStartOutsideGrid);
-  CHECK(g_planner.status() == mpso::Status::kNotStarted);
-  CHECK(g_planner.best_point_count() == 2);
-  // Refused once: nothing left to replan from.
-  CHECK(g_planner.replan_start(g_grid, from, 1U) == mpso::Status::kNoEarlierSearch);
-  plan_and_fly(params);
-  g_grid.set(from);
-  CHECK(g_planner.replan_start(g_grid, from, 1U) == mpso::Status::kStartBlocked);
-  g_grid.set(from, false);
-  plan_and_fly(params);
-  g_grid.set(kGoal);
-  CHECK(g_planner.replan_start(g_grid, from, 1U) == mpso::Status::kGoalBlocked);
-  CHECK(g_planner.best_point_count() == 2);
-  g_grid.set(kGoal, false);
-  plan_and_fly(params);
-  CHECK(g_planner.replan_start(g_grid, kGoal, 1U) == mpso::Status::kStartEqualsGoal);
+  SUBCASE("stepped or in one call, the same bits") {
+    const mpso::Params params = mpso::tuned_preset();
+    const mpso::Cell from = plan_and_fly(params);
+    const mpso::CellBox box = box_around(mpso::cell_at(point_at(g_planner, 0.55F)), 2);
+    g_grid.fill_box(box);
+    REQUIRE(g_planner.replan(g_grid, from, 3U) == mpso::Status::kOk);
+    const Saved one_call = save(g_planner);
+    // The same first plan again, then the replan in steps of one unit.
+    load_world();
+    REQUIRE(g_planner.plan(g_grid, kStart, kGoal, params, 1U, &g_guide) == mpso::Status::kOk);
+    g_grid.fill_box(box);
+    REQUIRE(g_planner.replan_start(g_grid, from, 3U) == mpso::Status::kOk);
+    mpso::Status s = mpso::Status::kRunning;
+    for (int i = 0; i < 1000000 && s == mpso::Status::kRunning; ++i) s = g_planner.step(1U);
+    CHECK(s == mpso::Status::kOk);
+    CHECK(same_bits(one_call, g_planner));
+  }
+
+  SUBCASE("without a guide scratch the replan widens to a full plan") {
+    const mpso::Params params = mpso::tuned_preset();
+    load_world();
+    REQUIRE(g_planner.plan(g_grid, kStart, kGoal, params, 1U) == mpso::Status::kOk);
+    const mpso::Cell from = mpso::cell_at(point_at(g_planner, 0.3F));
+    const mpso::CellBox box = box_around(mpso::cell_at(point_at(g_planner, 0.55F)), 2);
+    g_grid.fill_box(box);
+    REQUIRE_FALSE(g_grid.blocked(from));
+    const mpso::Status s = g_planner.replan(g_grid, from, 2U);
+    CHECK(g_planner.replan_kind() == Planner::Replan::kWidened);
+    if (s == mpso::Status::kOk) {
+      const mpso_test::Checked c = mpso_test::check_planner_path(g_grid, g_planner, from, kGoal);
+      CAPTURE(c.why);
+      CHECK(c.valid);
+    } else {
+      CHECK(s == mpso::Status::kNoPathFound);  // the swarm alone, as a cold plan without scratch would
+    }
+  }
+
+  SUBCASE("a goal walled in after the plan is proven unreachable") {
+    const mpso::Params params = mpso::tuned_preset();
+    const mpso::Cell from = plan_and_fly(params);
+    // A shell around the goal, the goal's cell left free.
+    g_grid.fill_box(mpso::CellBox{{kGoal.x - 2, kGoal.y - 2, kGoal.z - 2}, {kGoal.x + 1, kGoal.y + 2, kGoal.z + 2}});
+    g_grid.fill_box(mpso::CellBox{{kGoal.x - 1, kGoal.y - 1, kGoal.z - 1}, {kGoal.x, kGoal.y + 1, kGoal.z + 1}}, false);
+    REQUIRE_FALSE(g_grid.blocked(kGoal));
+    CHECK(g_planner.replan(g_grid, from, 2U) == mpso::Status::kUnreachable);
+    CHECK(g_planner.progress().stop_reason == mpso::StopReason::kProvenUnreachable);
+    static mpso::ReachScratch<Grid> reach;
+    CHECK(mpso::check_reachable(g_grid, from, kGoal, reach) == mpso::Status::kUnreachable);
+  }
+
+  SUBCASE("refusals have their own status and leave no path") {
+    load_world();
+    // A refused start leaves nothing to replan from (as a planner never used).
+    CHECK(g_planner.start(g_grid, kStart, kStart, mpso::tuned_preset(), 1U, &g_guide) == mpso::Status::kStartEqualsGoal);
+    CHECK(g_planner.replan_start(g_grid, kStart, 1U) == mpso::Status::kNoEarlierSearch);
+    CHECK(g_planner.best_point_count() == 2);
+    const mpso::Params params = mpso::tuned_preset();
+    const mpso::Cell from = plan_and_fly(params);
+    CHECK(g_planner.replan_start(g_grid, mpso::Cell{20, 0, 0}, 1U) == mpso::Status::kStartOutsideGrid);
+    CHECK(g_planner.status() == mpso::Status::kNotStarted);
+    CHECK(g_planner.best_point_count() == 2);
+    // Refused once: nothing left to replan from.
+    CHECK(g_planner.replan_start(g_grid, from, 1U) == mpso::Status::kNoEarlierSearch);
+    plan_and_fly(params);
+    g_grid.set(from);
+    CHECK(g_planner.replan_start(g_grid, from, 1U) == mpso::Status::kStartBlocked);
+    g_grid.set(from, false);
+    plan_and_fly(params);
+    g_grid.set(kGoal);
+    CHECK(g_planner.replan_start(g_grid, from, 1U) == mpso::Status::kGoalBlocked);
+    CHECK(g_planner.best_point_count() == 2);
+    g_grid.set(kGoal, false);
+    plan_and_fly(params);
+    CHECK(g_planner.replan_start(g_grid, kGoal, 1U) == mpso::Status::kStartEqualsGoal);
+  }
 }

@@ -31,7 +31,7 @@ elseif(TARGET mpso_qemu_bench)
   # output must show the default configuration (tuned + scratch) and the end.
   add_test(NAME bench_qemu_smoke COMMAND mpso_qemu_bench quick)
   set_tests_properties(bench_qemu_smoke PROPERTIES LABELS bench
-    PASS_REGULAR_EXPRESSION "preset=tuned scratch=0 seed=1 status=ok.*preset=tuned scratch=1 seed=1 status=ok.*preset=tuned-limits scratch=1 seed=1 status=ok.*bench-done plans=8 failures=0")
+    PASS_REGULAR_EXPRESSION "preset=tuned scratch=0 seed=1 status=ok.*preset=tuned scratch=1 seed=1 status=ok.*preset=tuned-limits scratch=1 seed=1 status=ok.*preset=tuned-replan scratch=1 seed=1 status=ok.*bench-done plans=10 failures=0")
 endif()
 
 # mpso-bench's command line (issue 11, CLI11): strict numbers and family names,
