@@ -24,7 +24,7 @@ using Planner = mpso_test::SuitePlanner;
 
 // Static storage: the planner and grids are too big for a target's test stack.
 Grid& g_grid = mpso_test::g_suite_grid;
-mpso::ReachScratch<Grid> g_scratch;
+mpso::ReachScratch<Grid>& g_scratch = mpso_test::g_suite_reach;
 // One guide scratch for every test that lends one: the suite also runs on a
 // 128 KB target (stm32f405), where a copy per test does not fit.
 Planner::Scratch& g_guide_scratch = mpso_test::g_suite_guide;

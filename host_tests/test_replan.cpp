@@ -163,8 +163,7 @@ TEST_CASE("replan after the map changed") {
     REQUIRE_FALSE(g_grid.blocked(kGoal));
     CHECK(g_planner.replan(g_grid, from, 2U) == mpso::Status::kUnreachable);
     CHECK(g_planner.progress().stop_reason == mpso::StopReason::kProvenUnreachable);
-    static mpso::ReachScratch<Grid> reach;
-    CHECK(mpso::check_reachable(g_grid, from, kGoal, reach) == mpso::Status::kUnreachable);
+    CHECK(mpso::check_reachable(g_grid, from, kGoal, mpso_test::g_suite_reach) == mpso::Status::kUnreachable);
   }
 
   SUBCASE("refusals have their own status and leave no path") {

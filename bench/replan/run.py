@@ -57,22 +57,27 @@ def main():
         rows[kv["case"]].append(kv)
     print(f"{a.family} {a.edge}^3, seeds {a.seeds}, mpso-replan-bar (C API, tuned preset, seed 1, fastest of 3)")
     print()
-    print("| case | worlds | replans ok | free (independent) | replan / cold time (median / worst) | "
-          "length / cold (worst) | evaluations replan / cold (median) |")
-    print("|---|---|---|---|---|---|---|")
-    for case, name in (("A", "A: 7x7x7 box on the path at 55 %"), ("B", "B: 3x3x3 box far from the path")):
+    print("| case | worlds | replans ok | agree (no path, like the cold plan) | free (independent) | "
+          "replan / cold time (median / worst) | length / cold (median / worst) | over the length bar | "
+          "evaluations replan / cold (median) |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for case, name, bar in (("A", "A: 7x7x7 box on the path at 55 %", 1.05),
+                            ("B", "B: 3x3x3 box far from the path", 1.01)):
         rs = rows[case]
         ok = [x for x in rs if x.get("status") == "ok"]
+        agree = [x for x in rs if x.get("status") not in (None, "ok") and x.get("status") == x.get("cold_status")]
         free = [x for x in ok if x.get("free") == "1"]
         t = [float(x["replan_ms"]) / float(x["cold_ms"]) for x in ok if x.get("cold_status") == "ok"]
         ln = [float(x["length"]) / float(x["cold_length"]) for x in ok if x.get("cold_status") == "ok"]
         ev = [int(x["evaluations"]) for x in ok]
         cev = [int(x["cold_evaluations"]) for x in ok]
         if not t:
-            print(f"| {name} | {len(rs)} | {len(ok)} | {len(free)} | - | - | - |")
+            print(f"| {name} | {len(rs)} | {len(ok)} | {len(agree)} | {len(free)} | - | - | - | - |")
             continue
-        print(f"| {name} | {len(rs)} | {len(ok)} | {len(free)} | {statistics.median(t):.3f} / {max(t):.3f} | "
-              f"{max(ln):.3f} | {statistics.median(ev):.0f} / {statistics.median(cev):.0f} |")
+        over = sum(1 for v in ln if v > bar)
+        print(f"| {name} | {len(rs)} | {len(ok)} | {len(agree)} | {len(free)} | "
+              f"{statistics.median(t):.3f} / {max(t):.3f} | {statistics.median(ln):.3f} / {max(ln):.3f} | "
+              f"{over} over {bar} | {statistics.median(ev):.0f} / {statistics.median(cev):.0f} |")
     sys.exit(r.returncode)
 
 

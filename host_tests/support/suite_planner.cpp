@@ -4,6 +4,7 @@
 namespace mpso_test {
 
 SuiteGrid g_suite_grid;
+mpso::ReachScratch<SuiteGrid> g_suite_reach;
 SuitePlanner::Scratch g_suite_guide;
 SuitePlanner g_suite_planner;
 

@@ -11,6 +11,7 @@ using SuiteGrid = mpso::OccupancyGrid<25, 25, 25>;
 using SuitePlanner = mpso::Planner<SuiteGrid, 10, 8>;
 
 extern SuiteGrid g_suite_grid;
+extern mpso::ReachScratch<SuiteGrid> g_suite_reach;
 extern SuitePlanner::Scratch g_suite_guide;
 extern SuitePlanner g_suite_planner;
 

@@ -113,7 +113,7 @@ class Planner {
   //    that path only, whatever the grid's size);
   //  - an obstacle cuts it: a detour from the last free point before the cut
   //    to the first point after it from which the path is free to the goal
-  //    (a 26-move guide wave from that point, which grows only as far as the
+  //    (a face-move guide wave from that point, which grows only as far as the
   //    point before the cut), spliced in and refined like the lattice's
   //    route (up to max_iterations, the error factor as usual);
   //  - that finds no flyable path (no scratch, the detour needs more than
@@ -172,7 +172,7 @@ class Planner {
     detour_to_ = rejoin(grid, path, ahead, cut);
     for (int i = 0; i < ahead; ++i) ahead_.col(i) = path[i];
     ahead_count_ = ahead;
-    guide_.begin(eval_.grid(), cell_at(path[detour_to_]), 1);
+    guide_.begin(eval_.grid(), cell_at(path[detour_to_]), 0);
     phase_ = Phase::kDetour;
     return Status::kOk;
   }
