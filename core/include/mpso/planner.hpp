@@ -170,8 +170,10 @@ class Planner {
     replan_ = Replan::kRepaired;
     detour_from_ = cut;
     detour_to_ = rejoin(grid, path, ahead, cut);
-    for (int i = 0; i < ahead; ++i) ahead_.col(i) = path[i];
+    for (int i = 1; i + 1 < ahead; ++i) fly_route_.col(i - 1) = path[i];  // free until a widened search's lattice
     ahead_count_ = ahead;
+    detour_before_ = cell_at(path[cut]);
+    detour_after_ = cell_at(path[detour_to_]);
     guide_.begin(eval_.grid(), cell_at(path[detour_to_]), 0);
     phase_ = Phase::kDetour;
     return Status::kOk;
@@ -310,7 +312,7 @@ class Planner {
           if (!fly_.step()) finish_flyable();
           break;
         case Phase::kDetour:
-          if (!guide_.grow(cell_at(ahead_.col(detour_from_)))) finish_detour();
+          if (!guide_.grow(detour_before_)) finish_detour();
           break;
         case Phase::kIdle:
         case Phase::kDone:
@@ -674,8 +676,8 @@ class Planner {
   // The detour's wave ended: splice its route between the last free point
   // before the cut and the rejoining point, then refine the whole path.
   void finish_detour() {
-    const Cell before = cell_at(ahead_.col(detour_from_));
-    const Cell after = cell_at(ahead_.col(detour_to_));
+    const Cell before = detour_before_;
+    const Cell after = detour_after_;
     Vec3 turns[static_cast<std::size_t>(MaxWaypoints)];
     const int m = guide_.take_route(before, after, turns);
     if (m < 0) {
@@ -694,11 +696,11 @@ class Planner {
       if (n == 0 || !(path[n - 1] == p)) path[n++] = p;
     };
     put(eval_.start());
-    for (int i = 1; i <= detour_from_; ++i) put(ahead_.col(i));
+    for (int i = 1; i <= detour_from_; ++i) put(ahead_point(i));
     put(cell_centre(before));
     for (int i = 0; i < m; ++i) put(turns[i]);
     put(cell_centre(after));
-    for (int i = detour_to_; i < ahead_count_; ++i) put(ahead_.col(i));
+    for (int i = detour_to_; i < ahead_count_; ++i) put(ahead_point(i));
     // Over the capacity: drop the points the path can do without (from the
     // last kept point the segment past them is free), first to last.
     if (n - 2 > MaxWaypoints) {
@@ -761,6 +763,13 @@ class Planner {
   // The waypoints one refinement iteration visits: all, or a replan's detour.
   int refine_begin() const { return repairing_ ? refine_first_ : 0; }
   int refine_stop() const { return repairing_ ? refine_end_ : waypoints(); }
+
+  // Point i of the path ahead: the start, fly_route_'s, the goal.
+  Vec3 ahead_point(int i) const {
+    if (i <= 0) return eval_.start();
+    if (i >= ahead_count_ - 1) return eval_.goal();
+    return fly_route_.col(i - 1);
+  }
 
   // The replan widens to a full plan from the vehicle's cell (the work so
   // far stays counted).
@@ -895,8 +904,9 @@ class Planner {
   // A replan: how it began; the path ahead of the vehicle (ahead_count_
   // points, the vehicle's cell first) and the detour's ends in it.
   Replan replan_ = Replan::kNone;
-  PointStore<MaxWaypoints + 2> ahead_{};
-  int ahead_count_ = 0;
+  int ahead_count_ = 0;  // its interior points wait in fly_route_, unused by a replan's detour
+  Cell detour_before_{0, 0, 0};
+  Cell detour_after_{0, 0, 0};
   int detour_from_ = 0;
   int detour_to_ = 0;
   bool repairing_ = false;  // the detour's path is refined (refine_only)
