@@ -147,8 +147,8 @@ class Planner {
     for (int i = seg + 1; i < count; ++i)
       if (ahead > 1 || !(points[i] == here)) path[ahead++] = points[i];
     if (ahead < 2) path[ahead++] = eval_.goal();  // `from` is where the last path ended
-    const Params params = params_;
-    const Status s = setup(grid, from, goal_cell_, params, seed, guide_.scratch(), fly_lent_);
+    const Params last = params_;  // a copy: setup() assigns params_
+    const Status s = setup(grid, from, goal_cell_, last, seed, guide_.scratch(), fly_lent_);
     if (s != Status::kOk) return s;
     seed_ = seed;
     replan_ = Replan::kKept;
@@ -775,8 +775,9 @@ class Planner {
   // far stays counted).
   void widen() {
     const std::uint32_t spent = evaluations_;
-    const Params params = params_;
-    if (start(eval_.grid(), start_cell_, goal_cell_, params, seed_, guide_.scratch(), fly_lent_) != Status::kOk)
+    const Params last = params_;  // a copy: start() assigns params_
+    const Cell from = start_cell_;
+    if (start(eval_.grid(), from, goal_cell_, last, seed_, guide_.scratch(), fly_lent_) != Status::kOk)
       return;  // cannot happen: the replan validated the same cells and params
     evaluations_ = spent;
     replan_ = Replan::kWidened;
