@@ -173,8 +173,8 @@ class Planner {
     for (int i = 1; i + 1 < ahead; ++i) fly_route_.col(i - 1) = path[i];  // free until a widened search's lattice
     ahead_count_ = ahead;
     detour_before_ = cell_at(path[cut]);
-    detour_after_ = cell_at(path[detour_to_]);
-    guide_.begin(eval_.grid(), cell_at(path[detour_to_]), 0);
+    detour_after_ = cell_at(first_free_after(grid, path[detour_to_ - 1], path[detour_to_]));
+    guide_.begin(eval_.grid(), detour_after_, 0);
     phase_ = Phase::kDetour;
     return Status::kOk;
   }

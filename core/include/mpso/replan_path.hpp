@@ -93,6 +93,26 @@ inline Cell cell_at(const Vec3& p) {
   return Cell{(l.x + kLatticeScale / 2) >> 8, (l.y + kLatticeScale / 2) >> 8, (l.z + kLatticeScale / 2) >> 8};
 }
 
+// Where a detour's wave starts: drawn back from the rejoining point b to the
+// obstacle, so that the wave only has to reach from just past the obstacle
+// to the point before the cut. Along b->a in steps of half a cell: the
+// centre of the cell of the last sample before the first blocked one, when
+// that centre -> b is free (else b itself). (The point before the cut is
+// not drawn in: on unseen cities that lost the room a good detour needs.)
+template <class Grid>
+Vec3 first_free_after(const Grid& grid, const Vec3& a, const Vec3& b) {
+  const Vec3 d = a - b;
+  const int steps = 2 * static_cast<int>(std::sqrt(replan_detail::dot(d, d))) + 2;
+  Cell last = cell_at(b);
+  for (int k = 1; k <= steps; ++k) {
+    const Cell c = cell_at(b + (static_cast<float>(k) / static_cast<float>(steps)) * d);
+    if (grid.blocked(c)) break;
+    last = c;
+  }
+  const Vec3 centre = cell_centre(last);
+  return segment_free(grid, centre, b) ? centre : b;
+}
+
 // The first segment of points[0..count) that touches an occupied cell, or
 // -1 when the whole path is free.
 template <class Grid>
