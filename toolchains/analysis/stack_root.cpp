@@ -24,5 +24,7 @@ extern "C" int mpso_stack_root(unsigned seed) {
   }
   const mpso::Status s =
       g_planner.plan(g_grid, mpso::kPaperEnv2.start, mpso::kPaperEnv2.goal, mpso::tuned_preset(), seed, &g_guide);
-  return static_cast<int>(s) + static_cast<int>(g_planner.best_point(1).x());
+  // A replan from the start's neighbour, so its frames are in the graph too.
+  const mpso::Status r = g_planner.replan(g_grid, mpso::Cell{3, 2, 2}, seed);
+  return static_cast<int>(s) + static_cast<int>(r) + static_cast<int>(g_planner.best_point(1).x());
 }

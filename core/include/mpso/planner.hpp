@@ -128,6 +128,16 @@ class Planner {
     if (phase_ == Phase::kIdle || !have_gbest_) return refuse(Status::kNoEarlierSearch);
     const Status valid = validate(grid, from, goal_cell_, params_);
     if (valid != Status::kOk) return refuse(valid);
+    // A full plan only after the path's arrays are off the stack (the
+    // static stack bound sums the deepest chain).
+    if (!replan_ahead(grid, from, seed)) widen();
+    return Status::kOk;
+  }
+
+ private:
+  // The replan's first part (`from` and the goal validated): the path ahead
+  // kept, or a detour begun; false when it must widen to a full plan.
+  bool replan_ahead(const Grid& grid, const Cell& from, std::uint32_t seed) {
     // The last path, then the part of it still ahead of the vehicle.
     Vec3 points[static_cast<std::size_t>(MaxWaypoints) + 2U];
     int count = 0;
@@ -148,8 +158,7 @@ class Planner {
       if (ahead > 1 || !(points[i] == here)) path[ahead++] = points[i];
     if (ahead < 2) path[ahead++] = eval_.goal();  // `from` is where the last path ended
     const Params last = params_;  // a copy: setup() assigns params_
-    const Status s = setup(grid, from, goal_cell_, last, seed, guide_.scratch(), fly_lent_);
-    if (s != Status::kOk) return s;
+    (void)setup(grid, from, goal_cell_, last, seed, guide_.scratch(), fly_lent_);  // validated above
     seed_ = seed;
     replan_ = Replan::kKept;
     evaluate_ahead(path, ahead);
@@ -160,13 +169,10 @@ class Planner {
     }
     if (gbest_cost_.feasible()) {
       begin_refining();
-      return Status::kOk;
+      return true;
     }
     const int cut = blocked_segment(grid, path, ahead);
-    if (cut < 0 || !guide_.available()) {
-      widen();  // free but over the flight limits, or no scratch for a detour
-      return Status::kOk;
-    }
+    if (cut < 0 || !guide_.available()) return false;  // free but over the flight limits, or no scratch for a detour
     replan_ = Replan::kRepaired;
     detour_from_ = cut;
     detour_to_ = rejoin(grid, path, ahead, cut);
@@ -176,10 +182,9 @@ class Planner {
     detour_after_ = cell_at(first_free_after(grid, path[detour_to_ - 1], path[detour_to_]));
     guide_.begin(eval_.grid(), detour_after_, 0);
     phase_ = Phase::kDetour;
-    return Status::kOk;
+    return true;
   }
 
- private:
   // gbest becomes path[0..count) (its first point the search's start),
   // evaluated.
   void evaluate_ahead(const Vec3* path, int count) {
@@ -674,20 +679,26 @@ class Planner {
   }
 
   // The detour's wave ended: splice its route between the last free point
-  // before the cut and the rejoining point, then refine the whole path.
+  // before the cut and the rejoining point, then refine around it.
   void finish_detour() {
+    // The arrays of the splice are off the stack before a full plan starts.
+    const Splice r = splice_detour();
+    if (r == Splice::kUnreachable) {
+      finish(StopReason::kProvenUnreachable);  // the goal's side of the cut does not reach the vehicle's
+    } else if (r == Splice::kWiden) {
+      widen();
+    } else {
+      refine_detour();
+    }
+  }
+  enum class Splice : std::uint8_t { kSpliced, kUnreachable, kWiden };
+  Splice splice_detour() {
     const Cell before = detour_before_;
     const Cell after = detour_after_;
     Vec3 turns[static_cast<std::size_t>(MaxWaypoints)];
     const int m = guide_.take_route(before, after, turns);
-    if (m < 0) {
-      finish(StopReason::kProvenUnreachable);  // the goal's side of the cut does not reach the vehicle's
-      return;
-    }
-    if (guide_.over_capacity()) {
-      widen();
-      return;
-    }
+    if (m < 0) return Splice::kUnreachable;
+    if (guide_.over_capacity()) return Splice::kWiden;
     // Start, the kept points before the cut, the detour from the cell
     // before it to the cell after it, the kept points after it, the goal.
     Vec3 path[2U * static_cast<std::size_t>(MaxWaypoints) + 4U];
@@ -711,13 +722,16 @@ class Planner {
       }
       path[kept++] = path[n - 1];
       n = kept;
-      if (n - 2 > MaxWaypoints) {
-        widen();
-        return;
-      }
+      if (n - 2 > MaxWaypoints) return Splice::kWiden;
     }
     if (n - 2 > waypoints()) eval_.set_waypoints(n - 2);
     spread_along(path + 1, n - 2, gbest_);
+    return Splice::kSpliced;
+  }
+  // The spliced path evaluated, then refined around the detour.
+  void refine_detour() {
+    const Cell before = detour_before_;
+    const Cell after = detour_after_;
     ++evaluations_;
     gbest_cost_ = eval_.evaluate(gbest_);
     begin_refining();
