@@ -38,7 +38,7 @@ struct mpso_instance {
   mpso::ReachScratch<Grid> scratch;  // reachability proof
   Planner::Scratch guide;       // guide routes, lent to every search
 #if MPSO_C_FLYABLE_NODES > 0
-  // The flight-limit lattice, lent to every search (3 bytes a cell, 32 a state).
+  // The flight-limit lattice, lent to every search (3 bytes a cell, some 35 a state).
   mpso::FlyableScratch<MPSO_C_FLYABLE_NODES, MPSO_C_GRID_X * MPSO_C_GRID_Y * MPSO_C_GRID_Z> fly;
   mpso::FlyableStore* fly_store() { return fly.get(); }
 #else
