@@ -113,9 +113,10 @@ class Planner {
   //    that path only, whatever the grid's size);
   //  - an obstacle cuts it: a detour from the last free point before the cut
   //    to the first point after it from which the path is free to the goal
-  //    (a face-move guide wave from that point, which grows only as far as the
-  //    point before the cut), spliced in and refined like the lattice's
-  //    route (up to max_iterations, the error factor as usual);
+  //    (a face-move guide wave from just past the obstacle on the way into
+  //    that point, which grows only as far as the point before the cut),
+  //    spliced in and refined around the detour (kDetourMargin waypoints on
+  //    either side, the error factor over kReplanStall iterations);
   //  - that finds no flyable path (no scratch, the detour needs more than
   //    MaxWaypoints, the refinement ends infeasible, flight limits broken):
   //    a full plan from `from`, as start() would (replan_kind() kWidened).
