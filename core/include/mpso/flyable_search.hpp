@@ -614,11 +614,15 @@ class FlyableSearch {
       }
       std::uint32_t* words = plane(bucket_);
       if (bucket_count_[plane_of(bucket_)] == 0U) {
-        ++bucket_;  // this bucket is done: every move adds at least one cell, so no cell re-enters it
+        ++bucket_;  // this bucket is done (a saturated one may refill itself: see below)
         scan_word_ = 0;
         continue;
       }
       while (scan_word_ < bucket_words_ && words[scan_word_] == 0U) ++scan_word_;
+      if (scan_word_ == bucket_words_) {
+        scan_word_ = 0;  // only wide costs' saturated bucket gains cells behind its scan
+        continue;
+      }
       const std::uint32_t w = words[scan_word_];
       std::uint32_t bit = 0;
       while (((w >> bit) & 1U) == 0U) ++bit;
