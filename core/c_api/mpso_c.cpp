@@ -213,14 +213,19 @@ mpso_status mpso_step(mpso_instance* inst, uint32_t budget, mpso_progress* progr
   return to_c(s);
 }
 
+namespace {
+// mpso_step until the search ends (after a successful start or replan start).
+mpso_status step_to_end(mpso_instance* inst, mpso_progress* progress) {
+  mpso_status s = MPSO_RUNNING;
+  while (s == MPSO_RUNNING) s = mpso_step(inst, UINT32_MAX, progress);
+  return s;
+}
+}  // namespace
+
 mpso_status mpso_plan(mpso_instance* inst, mpso_cell start, mpso_cell goal, const mpso_params* params,
                       uint32_t seed, mpso_progress* progress) {
-  mpso_status s = mpso_start(inst, start, goal, params, seed);
-  if (s != MPSO_OK) return s;
-  do {
-    s = mpso_step(inst, UINT32_MAX, progress);
-  } while (s == MPSO_RUNNING);
-  return s;
+  const mpso_status s = mpso_start(inst, start, goal, params, seed);
+  return s == MPSO_OK ? step_to_end(inst, progress) : s;
 }
 
 mpso_status mpso_replan_start(mpso_instance* inst, mpso_cell from, uint32_t seed) {
@@ -229,12 +234,8 @@ mpso_status mpso_replan_start(mpso_instance* inst, mpso_cell from, uint32_t seed
 }
 
 mpso_status mpso_replan(mpso_instance* inst, mpso_cell from, uint32_t seed, mpso_progress* progress) {
-  mpso_status s = mpso_replan_start(inst, from, seed);
-  if (s != MPSO_OK) return s;
-  do {
-    s = mpso_step(inst, UINT32_MAX, progress);
-  } while (s == MPSO_RUNNING);
-  return s;
+  const mpso_status s = mpso_replan_start(inst, from, seed);
+  return s == MPSO_OK ? step_to_end(inst, progress) : s;
 }
 
 mpso_status mpso_get_progress(const mpso_instance* inst, mpso_progress* progress) {

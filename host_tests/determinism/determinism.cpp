@@ -161,22 +161,26 @@ constexpr std::uint32_t kSeeds[] = {1U, 7U, 0xC0FFEEU};
 std::uint64_t report(const char* kind, const char* world, const char* preset, std::uint32_t seed,
                      std::uint32_t budget, mpso::Status s);
 
-std::uint64_t run_case(const World& w, const Preset& p, std::uint32_t seed, std::uint32_t budget) {
-  // Incremental stepping with a small budget must give what one call gives.
-  // A search has far fewer units of work than kMaxStepCalls (200 iterations
-  // of 10 particles and 8 refinement trials, plus two waves of at most one
-  // layer per cell), and a step with a budget does at least one: a search
-  // still running after that many calls prints status=running and fails the
-  // comparison instead of hanging the probe.
+// After a start (or replan start) that returned `s`: step with `budget` to
+// the end. Incremental stepping with a small budget must give what one call
+// gives. A search has far fewer units of work than kMaxStepCalls (200
+// iterations of 10 particles and 8 refinement trials, plus two waves of at
+// most one layer per cell), and a step with a budget does at least one: a
+// search still running after that many calls prints status=running and
+// fails the comparison instead of hanging the probe.
+mpso::Status step_to_end(mpso::Status s, std::uint32_t budget) {
   constexpr std::uint32_t kMaxStepCalls = 100000U;
-  mpso::Status s = g_planner.start(g_grid, w.start, w.goal, p.params, seed, p.scratch ? &g_scratch : nullptr,
-                                   p.fly ? g_fly.get() : nullptr);
-  if (s == mpso::Status::kOk) {
-    s = mpso::Status::kRunning;
-    for (std::uint32_t calls = 0; s == mpso::Status::kRunning && calls < kMaxStepCalls; ++calls) {
-      s = g_planner.step(budget);
-    }
-  }
+  if (s != mpso::Status::kOk) return s;
+  s = mpso::Status::kRunning;
+  for (std::uint32_t calls = 0; s == mpso::Status::kRunning && calls < kMaxStepCalls; ++calls) s = g_planner.step(budget);
+  return s;
+}
+
+std::uint64_t run_case(const World& w, const Preset& p, std::uint32_t seed, std::uint32_t budget) {
+  const mpso::Status s = step_to_end(
+      g_planner.start(g_grid, w.start, w.goal, p.params, seed, p.scratch ? &g_scratch : nullptr,
+                      p.fly ? g_fly.get() : nullptr),
+      budget);
   return report("case", w.name, p.name, seed, budget, s);
 }
 
@@ -241,11 +245,7 @@ std::uint64_t run_replan(const World& w, bool cut, std::uint32_t seed, std::uint
   } else {
     g_grid.fill_box(mpso::CellBox{far, {far.x + 2, far.y + 2, far.z + 2}});
   }
-  if (s == mpso::Status::kOk) s = g_planner.replan_start(g_grid, from, seed);
-  for (std::uint32_t calls = 0; s == mpso::Status::kRunning || (calls == 0U && s == mpso::Status::kOk); ++calls) {
-    s = g_planner.step(budget);
-    if (calls > 100000U) break;
-  }
+  if (s == mpso::Status::kOk) s = step_to_end(g_planner.replan_start(g_grid, from, seed), budget);
   return report("replan", w.name, cut ? "cut" : "far", seed, budget, s);
 }
 

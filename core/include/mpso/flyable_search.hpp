@@ -346,7 +346,10 @@ class FlyableSearch {
     heap_size_ = 0;
     reset_table(store.slot_mask + 1U < kFirstTable ? store.slot_mask + 1U : kFirstTable);
     const std::uint32_t cells = cells_;
-    planes_ = 2U + static_cast<std::uint32_t>(longest16_) / 16U;
+    // Wide costs take 8 planes (a mask, not a division); compact ones as
+    // many as the longest move needs.
+    compact_ = store.to_goal == nullptr;
+    planes_ = compact_ ? 2U + longest16_ / 16U : 8U;
     if (store.cell_capacity < cells || store.bucket_planes < planes_) {
       state_ = State::kOverCapacity;
       return;
@@ -356,8 +359,6 @@ class FlyableSearch {
     // settled costs are kept in units of 2^shift_ / 16 cells, enough for
     // 254 units to span the extent's X + Y + Z.
     bucket_words_ = flyable_plane_words(cells);
-    compact_ = store.to_goal == nullptr;
-    if (!compact_) planes_ = 8U;  // a mask, not a division
     for (std::uint32_t i = 0; i < planes_ * bucket_words_; ++i) store.buckets[i] = 0U;
     if (compact_) {
       for (std::uint32_t i = 0; i < bucket_words_; ++i) store.settled[i] = 0U;

@@ -48,4 +48,15 @@ inline Vec3 cell_centre(const Cell& c) {
   return Vec3(static_cast<float>(c.x), static_cast<float>(c.y), static_cast<float>(c.z));
 }
 
+// The cell holding a point of the grid: the nearest centre, a point exactly
+// halfway between two going up (floor((lattice + 128) / 256) on each axis;
+// a coordinate off the lattice's range gives 0). Per axis: as one Vec3 call
+// it made the planner's deepest stack chain 176 bytes deeper.
+constexpr std::int32_t cell_at(float v) {
+  std::int32_t l = 0;
+  to_lattice(v, l);
+  return (l + kLatticeScale / 2) >> 8;
+}
+inline Cell cell_at(const Vec3& p) { return Cell{cell_at(p.x()), cell_at(p.y()), cell_at(p.z())}; }
+
 }  // namespace mpso

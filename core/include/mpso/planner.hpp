@@ -200,10 +200,7 @@ class Planner {
   // replan_start() and step() to the end in one call.
   Status replan(const Grid& grid, const Cell& from, std::uint32_t seed) {
     const Status s = replan_start(grid, from, seed);
-    if (s != Status::kOk) return s;
-    Status r = Status::kRunning;
-    while (r == Status::kRunning) r = step(UINT32_MAX);
-    return r;
+    return s == Status::kOk ? step_to_end() : s;
   }
 
   // How the last search began: a plan (kNone), or a replan that kept the
@@ -225,7 +222,7 @@ class Planner {
     fly_store_ = nullptr;
     fly_lent_ = nullptr;
     fly_outcome_ = FlyOutcome::kNotRun;
-    repairing_ = false;
+    replan_refining_ = false;
     eval_.set_waypoints(0);
     const Status s = validate(grid, start_cell, goal_cell, params);
     if (s != Status::kOk) return s;
@@ -335,11 +332,7 @@ class Planner {
   Status plan(const Grid& grid, const Cell& start_cell, const Cell& goal_cell, const Params& params,
               std::uint32_t seed, Scratch* scratch = nullptr, FlyableStore* fly = nullptr) {
     const Status s = start(grid, start_cell, goal_cell, params, seed, scratch, fly);
-    if (s != Status::kOk) return s;
-    // Each step call is bounded; the search itself ends by its iteration cap.
-    Status r = Status::kRunning;
-    while (r == Status::kRunning) r = step(UINT32_MAX);
-    return r;
+    return s == Status::kOk ? step_to_end() : s;
   }
 
   Status status() const {
@@ -395,6 +388,14 @@ class Planner {
   enum class FlyOutcome : std::uint8_t { kNotRun, kAdopted, kProvenNone, kOverWaypoints, kUndecided };
 
   bool has_gbest() const { return have_gbest_; }
+
+  // step() until the search ends. Each step call is bounded; the search
+  // itself ends by its iteration cap.
+  Status step_to_end() {
+    Status r = Status::kRunning;
+    while (r == Status::kRunning) r = step(UINT32_MAX);
+    return r;
+  }
 
   // The grid was written since start(). Never inside step()'s loop (checked on entry).
   bool grid_changed() const { return phase_ != Phase::kIdle && eval_.grid().changes() != grid_changes_; }
@@ -635,7 +636,7 @@ class Planner {
   // iteration is the gbest refinement alone. While the lattice's route is
   // polished (finish()), always.
   bool refine_only() const {
-    if (polishing_ || repairing_) return true;
+    if (polishing_ || replan_refining_) return true;
     return !params_.swarm_when_guided && params_.refine_gbest && guide_seeded_ > 0 && best_cost().feasible();
   }
 
@@ -646,7 +647,7 @@ class Planner {
   // asked for no more work.)
   void finish(StopReason why) {
     stop_reason_ = why;
-    if (repairing_ && !best_cost().feasible() && why != StopReason::kEvaluationLimit) {
+    if (replan_refining_ && !best_cost().feasible() && why != StopReason::kEvaluationLimit) {
       widen();  // the detour did not give a flyable path
       return;
     }
@@ -757,7 +758,7 @@ class Planner {
     cursor_ = refine_first_;
   }
   void begin_refining() {
-    repairing_ = true;
+    replan_refining_ = true;
     refine_first_ = 0;
     refine_end_ = waypoints();
     refiner_.reset();
@@ -773,11 +774,11 @@ class Planner {
   static constexpr std::uint16_t kReplanStall = 5;
   static constexpr int kDetourMargin = 2;  // waypoints refined on either side of a detour
   std::uint16_t stall_window() const {
-    return repairing_ && params_.stall_iterations > kReplanStall ? kReplanStall : params_.stall_iterations;
+    return replan_refining_ && params_.stall_iterations > kReplanStall ? kReplanStall : params_.stall_iterations;
   }
   // The waypoints one refinement iteration visits: all, or a replan's detour.
-  int refine_begin() const { return repairing_ ? refine_first_ : 0; }
-  int refine_stop() const { return repairing_ ? refine_end_ : waypoints(); }
+  int refine_begin() const { return replan_refining_ ? refine_first_ : 0; }
+  int refine_stop() const { return replan_refining_ ? refine_end_ : waypoints(); }
 
   // Point i of the path ahead: the start, fly_route_'s, the goal.
   Vec3 ahead_point(int i) const {
@@ -869,7 +870,7 @@ class Planner {
   // to the centre of the nearest free cell within repair_radius (Chebyshev
   // shells, nearest by Euclidean distance within the first shell that has one).
   void repair(Vec3& p) const {
-    const Cell c{round_to_cell(p.x()), round_to_cell(p.y()), round_to_cell(p.z())};
+    const Cell c = cell_at(p);
     const int radius = params_.repair_radius;
     for (int r = 1; r <= radius; ++r) {
       bool found = false;
@@ -898,11 +899,6 @@ class Planner {
     }
     // Nothing free nearby: leave it; the cost counts the collision.
   }
-  static std::int32_t round_to_cell(float v) {
-    std::int32_t lattice = 0;
-    to_lattice(v, lattice);
-    return (lattice + kLatticeScale / 2) >> 8;  // floor((lattice + 128) / 256); v >= 0 here
-  }
 
   void offer_gbest(const Waypoints& x, const PathCost& c) {
     if (!has_gbest() || c < gbest_cost_) {
@@ -925,8 +921,8 @@ class Planner {
   Cell detour_after_{0, 0, 0};
   int detour_from_ = 0;
   int detour_to_ = 0;
-  bool repairing_ = false;  // the detour's path is refined (refine_only)
-  int refine_first_ = 0;    // while repairing_: the waypoints refined, [refine_first_, refine_end_)
+  bool replan_refining_ = false;  // a replan's path (kept or detoured) is refined (refine_only)
+  int refine_first_ = 0;  // while replan_refining_: the waypoints refined, [refine_first_, refine_end_)
   int refine_end_ = 0;
   std::uint32_t seed_ = 0;
   int fly_turns_ = 0;

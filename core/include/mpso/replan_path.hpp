@@ -11,23 +11,19 @@
 #include <cmath>
 
 #include "mpso/cell.hpp"
+#include "mpso/flight_limits.hpp"
 #include "mpso/lattice.hpp"
+#include "mpso/path_cost.hpp"
 #include "mpso/segment.hpp"
 #include "mpso/vec3.hpp"
 
 namespace mpso {
-namespace replan_detail {
-
-inline float dot(const Vec3& a, const Vec3& b) { return a.x() * b.x() + a.y() * b.y() + a.z() * b.z(); }
-
-}  // namespace replan_detail
-
 // The point of the segment a-b nearest to p (written out in one order: the
 // same bits on every target).
 inline Vec3 nearest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
   const Vec3 d = b - a;
-  const float dd = replan_detail::dot(d, d);
-  float t = dd > 0.0F ? replan_detail::dot(p - a, d) / dd : 0.0F;
+  const float dd = FlightLimits::dot3(d, d);
+  float t = dd > 0.0F ? FlightLimits::dot3(p - a, d) / dd : 0.0F;
   t = t < 0.0F ? 0.0F : (t > 1.0F ? 1.0F : t);
   return a + t * d;
 }
@@ -38,7 +34,7 @@ inline int nearest_segment(const Vec3* points, int count, const Vec3& p) {
   float best_d2 = -1.0F;
   for (int i = 0; i + 1 < count; ++i) {
     const Vec3 e = p - nearest_on_segment(p, points[i], points[i + 1]);
-    const float d2 = replan_detail::dot(e, e);
+    const float d2 = FlightLimits::dot3(e, e);
     if (best_d2 < 0.0F || d2 < best_d2) {
       best_d2 = d2;
       best = i;
@@ -54,17 +50,13 @@ inline int segment_along(const Vec3* points, int count, float fraction, Vec3& at
   at = count >= 1 ? points[count - 1] : Vec3::Zero();
   if (count < 2) return 0;
   float total = 0.0F;
-  for (int i = 0; i + 1 < count; ++i) {
-    const Vec3 d = points[i + 1] - points[i];
-    total += std::sqrt(replan_detail::dot(d, d));
-  }
+  for (int i = 0; i + 1 < count; ++i) total += segment_length(points[i], points[i + 1]);
   const float f = fraction < 0.0F ? 0.0F : (fraction > 1.0F ? 1.0F : fraction);
   float left = f * total;
   for (int i = 0; i + 1 < count; ++i) {
-    const Vec3 d = points[i + 1] - points[i];
-    const float len = std::sqrt(replan_detail::dot(d, d));
+    const float len = segment_length(points[i], points[i + 1]);
     if (left <= len && len > 0.0F) {
-      at = points[i] + (left / len) * d;
+      at = points[i] + (left / len) * (points[i + 1] - points[i]);
       return i;
     }
     left -= len;
@@ -85,14 +77,6 @@ int best_points(const Planner& planner, Vec3* out, int max) {
   return n;
 }
 
-// The cell holding a point of the grid (the nearest centre; a point exactly
-// halfway goes up, like the planner's repair).
-inline Cell cell_at(const Vec3& p) {
-  LatticePoint l{};
-  to_lattice(p, l);
-  return Cell{(l.x + kLatticeScale / 2) >> 8, (l.y + kLatticeScale / 2) >> 8, (l.z + kLatticeScale / 2) >> 8};
-}
-
 // Where a detour's wave starts: drawn back from the rejoining point b to the
 // obstacle, so that the wave only has to reach from just past the obstacle
 // to the point before the cut. Along b->a in steps of half a cell: the
@@ -102,7 +86,7 @@ inline Cell cell_at(const Vec3& p) {
 template <class Grid>
 Vec3 first_free_after(const Grid& grid, const Vec3& a, const Vec3& b) {
   const Vec3 d = a - b;
-  const int steps = 2 * static_cast<int>(std::sqrt(replan_detail::dot(d, d))) + 2;
+  const int steps = 2 * static_cast<int>(segment_length(b, a)) + 2;
   Cell last = cell_at(b);
   for (int k = 1; k <= steps; ++k) {
     const Cell c = cell_at(b + (static_cast<float>(k) / static_cast<float>(steps)) * d);

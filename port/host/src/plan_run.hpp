@@ -171,11 +171,12 @@ void run_events(const RunRequest& req, Planner& planner, Grid& grid, RunOutcome&
     // removed one does not shrink what the clearance grew around it).
     const int grow = req.clearance.obstacles ? req.clearance.cells : 0;
     const mpso::Cell e = grid.extent();
+    const int extent[3] = {e.x, e.y, e.z};
+    mpso::CellBox clipped{};
     for (const mpso::CellBox& b : ev.add) {
-      const auto lo = [grow](int v) { return v - grow > 0 ? v - grow : 0; };
-      const auto hi = [grow](int v, int top) { return v + grow < top ? v + grow : top - 1; };
-      grid.fill_box(mpso::CellBox{{lo(b.min.x), lo(b.min.y), lo(b.min.z)},
-                                  {hi(b.max.x, e.x), hi(b.max.y, e.y), hi(b.max.z, e.z)}});
+      const mpso::CellBox grown{{b.min.x - grow, b.min.y - grow, b.min.z - grow},
+                                {b.max.x + grow, b.max.y + grow, b.max.z + grow}};
+      if (clip_box(grown, extent, clipped)) grid.fill_box(clipped);
     }
     for (const mpso::CellBox& b : ev.remove) grid.fill_box(b, false);
     const auto t0 = std::chrono::steady_clock::now();

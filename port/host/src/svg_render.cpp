@@ -821,11 +821,7 @@ std::string flat_replans(const Plane& pl, const PlanResult& r, int ax, int ay) {
 std::string flat_path(const Plane& pl, const PlanResult& r, int ax, int ay, const Scenario& s, double mark_r) {
   std::string o;
   if (r.waypoints.size() >= 2) {
-    std::string d;
-    for (std::size_t i = 0; i < r.waypoints.size(); ++i) {
-      d += (i == 0 ? "M" : "L") + num(pl.px(static_cast<double>(r.waypoints[i][static_cast<std::size_t>(ax)]))) + " " +
-           num(pl.py(static_cast<double>(r.waypoints[i][static_cast<std::size_t>(ay)])));
-    }
+    const std::string d = flat_polyline(pl, r.waypoints, ax, ay);
     o += "<path class=\"halo\" d=\"" + d + "\"/><path class=\"path\" d=\"" + d + "\"/>\n";
     for (std::size_t i = 1; i + 1 < r.waypoints.size(); ++i) {
       o += "<circle cx=\"" + num(pl.px(static_cast<double>(r.waypoints[i][static_cast<std::size_t>(ax)]))) + "\" cy=\"" +
