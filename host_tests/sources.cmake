@@ -4,6 +4,7 @@ set(MPSO_CORE_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/test_occupancy_grid.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_xorshift.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_segment.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_segment_walk.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_reachability.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_guide_path.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_planner.cpp

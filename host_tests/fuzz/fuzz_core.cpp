@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "fuzz_input.hpp"
-#include "hardening/counting_grid.hpp"
+#include "support/counting_grid.hpp"
 #include "mpso/mpso.hpp"
 
 #if defined(__GNUC__)

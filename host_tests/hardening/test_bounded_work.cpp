@@ -31,7 +31,7 @@
 #include <limits>
 #include <string>
 
-#include "hardening/counting_grid.hpp"
+#include "support/counting_grid.hpp"
 #include "mpso/mpso.hpp"
 
 namespace {

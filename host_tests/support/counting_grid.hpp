@@ -1,5 +1,6 @@
 // A grid wrapper that counts every cell the core reads, for the bounded-work
-// tests and the fuzzer: "voxel steps" are calls of blocked(). It offers the
+// tests and the fuzzer (and, having no plane(), the segment walk's test of its
+// blocked() path): "voxel steps" are calls of blocked(). It offers the
 // exact interface the core templates use (extent, contains, blocked).
 #pragma once
 
