@@ -27,16 +27,7 @@
 #include "fuzz_input.hpp"
 #include "mpso/mpso_c.h"
 #include "mpso/paper_environments.hpp"
-
-#if defined(__GNUC__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpedantic"  // __int128 in the validator
-#endif
 #include "support/path_validator.hpp"
-#if defined(__GNUC__)
-#pragma GCC diagnostic pop
-#endif
-
 
 const char* const mpso_fuzz::kTargetName = "fuzz_c_api";
 

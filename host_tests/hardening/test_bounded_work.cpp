@@ -31,8 +31,8 @@
 #include <limits>
 #include <string>
 
-#include "support/counting_grid.hpp"
 #include "mpso/mpso.hpp"
+#include "support/counting_grid.hpp"
 
 namespace {
 
