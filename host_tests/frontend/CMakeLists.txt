@@ -32,6 +32,7 @@ option(MPSO_REQUIRE_PATH_ON_GENERATED_WORLDS "Fail, not skip, when mpso-plan fin
 add_executable(mpso_frontend_tests
   test_main.cpp test_scenario_parser.cpp test_result_json.cpp test_paper_env_files.cpp test_worldgen.cpp
   test_movingai.cpp test_octomap.cpp)
+target_include_directories(mpso_frontend_tests PRIVATE ${PROJECT_SOURCE_DIR}/host_tests)  # support/
 # OctoMap directly too: the tests build their octrees in code.
 find_package(octomap REQUIRED)
 target_include_directories(mpso_frontend_tests SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
@@ -278,6 +279,7 @@ endforeach()
 
 # --- metres, geodesy and mission files (issue 10) ---------------------------
 add_executable(mpso_mission_tests test_main.cpp test_geodesy.cpp test_mission.cpp test_mission_strict.cpp)
+target_include_directories(mpso_mission_tests PRIVATE ${PROJECT_SOURCE_DIR}/host_tests)  # support/
 target_link_libraries(mpso_mission_tests PRIVATE
   mpso::host_mission GeographicLib::GeographicLib mpso::warnings doctest::doctest)
 target_compile_definitions(mpso_mission_tests PRIVATE MPSO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/bench/scenarios")

@@ -15,31 +15,20 @@
 #include "mpso/xorshift.hpp"
 #include "mpso_host/geodesy.hpp"
 #include "mpso_host/result.hpp"
+#include "support/zurich_frame.hpp"
 
 namespace {
 
 using mpso_host::Frame;
 using mpso_host::Vec3;
-
-Frame zurich_frame() {
-  Frame f;
-  f.cell_size = 2.0;
-  f.has_geodetic = true;
-  f.origin_lat_deg = 47.397742;
-  f.origin_lon_deg = 8.545594;
-  f.origin_alt_m = 488.0;
-  return f;
-}
+using mpso_test::dist3;
+using mpso_test::zurich_frame;
 
 // Ground distance between two geodetic points, metres.
 double ground_distance(const Vec3& a, const Vec3& b) {
   double s12 = 0.0;
   GeographicLib::Geodesic::WGS84().Inverse(a[0], a[1], b[0], b[1], s12);
   return s12;
-}
-
-double dist3(const Vec3& a, const Vec3& b) {
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 
 #include "mpso_host/octomap.hpp"
 #include "mpso_host/scenario.hpp"
+#include "support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 
@@ -20,20 +21,7 @@ namespace {
 
 bool mentions(const std::string& message, const std::string& word) { return message.find(word) != std::string::npos; }
 
-// A fresh directory, removed at the end.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "mpso-input-XXXXXX").string();
-    REQUIRE(mkdtemp(tmpl.data()) != nullptr);
-    path = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-};
+using mpso_test::TempDir;
 
 std::string sparse(const TempDir& d, const std::string& name, unsigned long long bytes) {
   const std::string p = d.file(name);
@@ -62,7 +50,7 @@ TEST_CASE("input files: kinds and caps by name") {
 }
 
 TEST_CASE("input files: a directory, a FIFO and a device are refused at once") {
-  TempDir d;
+  TempDir d("mpso-input");
   mpso_host::Scenario s;
   std::string text;
   CHECK(mentions(mpso_host::load_scenario_json(d.path.string(), s), "is a directory, not a regular file"));
@@ -91,7 +79,7 @@ TEST_CASE("input files: a directory, a FIFO and a device are refused at once") {
 }
 
 TEST_CASE("input files: each format's cap, with its own message") {
-  TempDir d;
+  TempDir d("mpso-input");
   mpso_host::Scenario s;
   s.name = "untouched";
   CHECK(mentions(mpso_host::load_scenario_json(sparse(d, "big.json", 2048 * kMiB + 1), s),
@@ -116,7 +104,7 @@ TEST_CASE("input files: each format's cap, with its own message") {
 }
 
 TEST_CASE("input files: read_text_file returns every byte") {
-  TempDir d;
+  TempDir d("mpso-input");
   const std::string p = d.file("bytes.bin");
   std::string bytes;
   for (int i = 0; i < 100000; ++i) bytes += static_cast<char>(i * 7 % 256);

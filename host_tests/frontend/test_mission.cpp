@@ -21,6 +21,8 @@
 #include "mpso_host/mission.hpp"
 #include "mpso_host/result.hpp"
 #include "mpso_host/scenario.hpp"
+#include "support/temp_dir.hpp"
+#include "support/zurich_frame.hpp"
 
 namespace fs = std::filesystem;
 using mpso_host::Vec3;
@@ -28,15 +30,7 @@ using mpso_host::Vec3;
 namespace {
 
 // The paper's environment 2 placed near Zurich (issue 10).
-mpso_host::Frame env2_frame() {
-  mpso_host::Frame f;
-  f.cell_size = 2.0;
-  f.has_geodetic = true;
-  f.origin_lat_deg = 47.397742;
-  f.origin_lon_deg = 8.545594;
-  f.origin_alt_m = 488.0;
-  return f;
-}
+using mpso_test::zurich_frame;
 
 // mpso-plan paper-env2.json --seed 1 (tuned preset), as printed.
 mpso_host::PlanResult env2_result() {
@@ -59,9 +53,25 @@ mpso_host::PlanResult env2_result() {
   return r;
 }
 
-double dist3(const Vec3& a, const Vec3& b) {
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+// env2_result() with its metres and geodetic waypoints, in zurich_frame().
+mpso_host::PlanResult framed_env2_result() {
+  mpso_host::PlanResult r = env2_result();
+  REQUIRE(mpso_host::apply_frame(zurich_frame(), r).empty());
+  return r;
 }
+
+// The mission of framed_env2_result() at these altitudes, with or without take-off and landing.
+mpso_host::Mission env2_mission(mpso_host::MissionAltitude altitude, bool takeoff, bool land) {
+  mpso_host::MissionOptions opt;
+  opt.altitude = altitude;
+  opt.takeoff = takeoff;
+  opt.land = land;
+  mpso_host::Mission m;
+  REQUIRE(mpso_host::build_mission(opt, zurich_frame(), framed_env2_result(), m).empty());
+  return m;
+}
+
+using mpso_test::dist3;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -71,28 +81,8 @@ std::string slurp(const fs::path& p) {
 }
 
 // A fresh directory per test case, removed at the end.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "mpso-mission-XXXXXX").string();
-    REQUIRE(mkdtemp(tmpl.data()) != nullptr);
-    path = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::permissions(path, fs::perms::owner_all, fs::perm_options::add, ec);
-    fs::remove_all(path, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::size_t entries() const {
-    std::size_t n = 0;
-    for (const auto& e : fs::directory_iterator(path)) {
-      (void)e;
-      ++n;
-    }
-    return n;
-  }
+struct MissionDir : mpso_test::TempDir {
+  MissionDir() : TempDir("mpso-mission") {}
 };
 
 // The NAV_WAYPOINT items of a mission in ENU metres, in order.
@@ -108,15 +98,8 @@ std::vector<Vec3> nav_waypoints_enu(const mpso_host::Frame& f, const mpso_host::
 }  // namespace
 
 TEST_CASE("mission: a .plan has the fields QGroundControl reads") {
-  const mpso_host::Frame f = env2_frame();
-  mpso_host::PlanResult r = env2_result();
-  REQUIRE(mpso_host::apply_frame(f, r).empty());
-  mpso_host::MissionOptions opt;
-  opt.altitude = mpso_host::MissionAltitude::kRelative;
-  opt.takeoff = true;
-  opt.land = true;
-  mpso_host::Mission m;
-  REQUIRE(mpso_host::build_mission(opt, f, r, m).empty());
+  const mpso_host::PlanResult r = framed_env2_result();
+  const mpso_host::Mission m = env2_mission(mpso_host::MissionAltitude::kRelative, true, true);
   std::string text;
   REQUIRE(mpso_host::mission_to_qgc_plan(m, text).empty());
   CHECK(text.find("\"cruiseSpeed\": 15,") != std::string::npos);  // whole numbers as QGroundControl writes them
@@ -170,13 +153,8 @@ TEST_CASE("mission: a .plan has the fields QGroundControl reads") {
 }
 
 TEST_CASE("mission: AMSL altitudes use frame 0 and QGroundControl's absolute mode") {
-  const mpso_host::Frame f = env2_frame();
-  mpso_host::PlanResult r = env2_result();
-  REQUIRE(mpso_host::apply_frame(f, r).empty());
-  mpso_host::MissionOptions opt;
-  opt.altitude = mpso_host::MissionAltitude::kAmsl;
-  mpso_host::Mission m;
-  REQUIRE(mpso_host::build_mission(opt, f, r, m).empty());
+  const mpso_host::PlanResult r = framed_env2_result();
+  const mpso_host::Mission m = env2_mission(mpso_host::MissionAltitude::kAmsl, false, false);
   REQUIRE(m.items.size() == r.waypoints.size() - 1);  // no take-off, no land unless asked
   std::string text;
   REQUIRE(mpso_host::mission_to_qgc_plan(m, text).empty());
@@ -192,14 +170,8 @@ TEST_CASE("mission: AMSL altitudes use frame 0 and QGroundControl's absolute mod
 }
 
 TEST_CASE("mission: the WPL file has the header, the home row and one row per item") {
-  const mpso_host::Frame f = env2_frame();
-  mpso_host::PlanResult r = env2_result();
-  REQUIRE(mpso_host::apply_frame(f, r).empty());
-  mpso_host::MissionOptions opt;
-  opt.altitude = mpso_host::MissionAltitude::kRelative;
-  opt.takeoff = true;
-  mpso_host::Mission m;
-  REQUIRE(mpso_host::build_mission(opt, f, r, m).empty());
+  const mpso_host::PlanResult r = framed_env2_result();
+  const mpso_host::Mission m = env2_mission(mpso_host::MissionAltitude::kRelative, true, false);
   std::string text;
   REQUIRE(mpso_host::mission_to_wpl(m, text).empty());
   std::istringstream in(text);
@@ -238,9 +210,8 @@ TEST_CASE("mission: the WPL file has the header, the home row and one row per it
 }
 
 TEST_CASE("mission: both formats read back to the waypoints within 1 mm") {
-  const mpso_host::Frame f = env2_frame();
-  mpso_host::PlanResult r = env2_result();
-  REQUIRE(mpso_host::apply_frame(f, r).empty());
+  const mpso_host::Frame f = zurich_frame();
+  const mpso_host::PlanResult r = framed_env2_result();
   for (auto alt : {mpso_host::MissionAltitude::kRelative, mpso_host::MissionAltitude::kAmsl}) {
     for (bool extras : {false, true}) {
       mpso_host::MissionOptions opt;
@@ -282,7 +253,7 @@ TEST_CASE("mission: both formats read back to the waypoints within 1 mm") {
 }
 
 TEST_CASE("mission: without a geodetic frame or a path nothing is exported") {
-  TempDir dir;
+  MissionDir dir;
   mpso_host::MissionOptions opt;
   opt.qgc_plan_path = (dir.path / "m.plan").string();
   opt.wpl_path = (dir.path / "m.waypoints").string();
@@ -297,16 +268,16 @@ TEST_CASE("mission: without a geodetic frame or a path nothing is exported") {
   mpso_host::MissionOptions wpl_only = opt;
   wpl_only.qgc_plan_path.clear();
   CHECK(mpso_host::export_missions(wpl_only, none, r).rfind("--wpl needs", 0) == 0);
-  mpso_host::Frame bad = env2_frame();
+  mpso_host::Frame bad = zurich_frame();
   bad.origin_lon_deg = 181.0;
   CHECK(mpso_host::export_missions(opt, bad, r).find("longitude") != std::string::npos);
   mpso_host::PlanResult no_path = r;
   no_path.status = "no_path";
   no_path.waypoints.clear();
-  CHECK(mpso_host::export_missions(opt, env2_frame(), no_path).find("no path") != std::string::npos);
+  CHECK(mpso_host::export_missions(opt, zurich_frame(), no_path).find("no path") != std::string::npos);
   mpso_host::MissionOptions same = opt;
   same.wpl_path = same.qgc_plan_path;
-  CHECK_FALSE(mpso_host::export_missions(same, env2_frame(), r).empty());
+  CHECK_FALSE(mpso_host::export_missions(same, zurich_frame(), r).empty());
   CHECK(dir.entries() == 0);
 
   // Nothing asked, nothing done, no error.
@@ -336,13 +307,13 @@ TEST_CASE("mission: the readers reject what they cannot use") {
   // An item in a frame the converter does not know is an error, not a guess.
   m.items[0].frame = 10;  // MAV_FRAME_GLOBAL_TERRAIN_ALT
   std::vector<Vec3> enu;
-  CHECK_FALSE(mpso_host::mission_items_to_enu(env2_frame(), m, enu).empty());
+  CHECK_FALSE(mpso_host::mission_items_to_enu(zurich_frame(), m, enu).empty());
   std::string text;
   CHECK_FALSE(mpso_host::mission_to_qgc_plan(m, text).empty());
 }
 
 TEST_CASE("atomic write: complete file or none") {
-  TempDir dir;
+  MissionDir dir;
   const fs::path target = dir.path / "out.plan";
   REQUIRE(mpso_host::write_file_atomic(target.string(), "first\n").empty());
   CHECK(slurp(target) == "first\n");
@@ -379,12 +350,12 @@ TEST_CASE("atomic write: complete file or none") {
 }
 
 TEST_CASE("export: a second file that cannot be written leaves neither file, nor a temporary") {
-  TempDir dir;
+  MissionDir dir;
   mpso_host::PlanResult r = env2_result();
   mpso_host::MissionOptions opt;
   opt.qgc_plan_path = (dir.path / "m.plan").string();
   opt.wpl_path = (dir.path / "missing" / "m.waypoints").string();
-  const std::string e = mpso_host::export_missions(opt, env2_frame(), r);
+  const std::string e = mpso_host::export_missions(opt, zurich_frame(), r);
   CHECK(e.rfind("cannot write " + opt.wpl_path, 0) == 0);
   CHECK_FALSE(fs::exists(opt.qgc_plan_path));
   CHECK(dir.entries() == 0);
@@ -403,14 +374,14 @@ TEST_CASE("bar: paper-env2 missions give back waypoints_m within 2 cm") {
                                                     static_cast<float>(s.start.z)});
   CHECK(r.waypoints.back() == std::array<float, 3>{static_cast<float>(s.goal.x), static_cast<float>(s.goal.y),
                                                    static_cast<float>(s.goal.z)});
-  const mpso_host::Frame f = env2_frame();
+  const mpso_host::Frame f = zurich_frame();
   REQUIRE(mpso_host::apply_frame(f, r).empty());
   CHECK(r.waypoints_m.front() == Vec3{4.0, 4.0, 4.0});
   CHECK(r.waypoints_m.back() == Vec3{46.0, 46.0, 46.0});
 
   for (auto alt : {mpso_host::MissionAltitude::kRelative, mpso_host::MissionAltitude::kAmsl}) {
     for (bool extras : {false, true}) {
-      TempDir dir;
+      MissionDir dir;
       mpso_host::MissionOptions opt;
       opt.qgc_plan_path = (dir.path / "env2.plan").string();
       opt.wpl_path = (dir.path / "env2.waypoints").string();
