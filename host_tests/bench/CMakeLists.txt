@@ -4,6 +4,7 @@
 if(NOT CMAKE_CROSSCOMPILING)
   add_executable(mpso_bench_tests test_grid_search.cpp)
   target_link_libraries(mpso_bench_tests PRIVATE mpso::bench_refs mpso::warnings doctest::doctest)
+  target_include_directories(mpso_bench_tests PRIVATE ${PROJECT_SOURCE_DIR}/host_tests)  # support/
   # A missing A1 data set fails the A1 case and the smoke run (a skipped
   # family is not a pass), unless MPSO_ALLOW_MISSING_MOVINGAI_DATA is ON.
   option(MPSO_ALLOW_MISSING_MOVINGAI_DATA "Skip, not fail, the Moving AI A1 tests when the data is absent" OFF)

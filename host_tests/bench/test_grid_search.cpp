@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -14,10 +13,7 @@
 #include "mpso_bench/grid_search.hpp"
 #include "mpso_bench/world.hpp"
 #include "mpso_host/scenario.hpp"
-
-#ifndef MPSO_MOVINGAI_REQUIRED
-#define MPSO_MOVINGAI_REQUIRED 1  // a missing A1 data set fails (see CMakeLists.txt)
-#endif
+#include "support/movingai_data.hpp"
 
 using mpso::Cell;
 using mpso_bench::BitGrid;
@@ -82,15 +78,7 @@ TEST_CASE("A* and Theta* on a small wall with a corner gap") {
 
 TEST_CASE("A* reproduces the Moving AI A1 optima") {
   const std::string dir = MPSO_MOVINGAI_DIR;
-  std::ifstream probe(dir + "/A1.3dmap");
-  if (!probe) {
-#if MPSO_MOVINGAI_REQUIRED
-    FAIL("Moving AI data not found in " << dir << " (MPSO_ALLOW_MISSING_MOVINGAI_DATA=ON to skip)");
-#else
-    MESSAGE("Moving AI data not found in " << dir << "; skipped (MPSO_ALLOW_MISSING_MOVINGAI_DATA=ON)");
-#endif
-    return;
-  }
+  if (!mpso_test::movingai_a1_present(dir)) return;
   mpso_host::Scenario map;
   REQUIRE(mpso_host::load_movingai_map(dir + "/A1.3dmap", map) == "");
   std::vector<mpso_host::MovingAiRow> rows;

@@ -4,15 +4,11 @@
 // build was configured with MPSO_ALLOW_MISSING_MOVINGAI_DATA=ON.
 #include <doctest/doctest.h>
 
-#include <fstream>
 #include <string>
 #include <vector>
 
 #include "mpso_host/scenario.hpp"
-
-#ifndef MPSO_MOVINGAI_REQUIRED
-#define MPSO_MOVINGAI_REQUIRED 1
-#endif
+#include "support/movingai_data.hpp"
 
 namespace {
 
@@ -106,16 +102,7 @@ TEST_CASE("Moving AI scenario: exact version, the map's name, eight fields, line
 
 TEST_CASE("Moving AI A1: map extent, voxel count and the first scenario row") {
   const std::string dir = MPSO_MOVINGAI_DIR;
-  if (!std::ifstream(dir + "/A1.3dmap")) {
-#if MPSO_MOVINGAI_REQUIRED
-    FAIL("Moving AI data not found in " << dir
-                                        << " (configure with -DMPSO_FRONTEND_MOVINGAI_DIR=<dir>, or "
-                                           "-DMPSO_ALLOW_MISSING_MOVINGAI_DATA=ON to skip)");
-#else
-    MESSAGE("Moving AI data not found in " << dir << ": skipped (MPSO_ALLOW_MISSING_MOVINGAI_DATA=ON)");
-#endif
-    return;
-  }
+  if (!mpso_test::movingai_a1_present(dir)) return;
   mpso_host::Scenario map_only;
   REQUIRE(mpso_host::load_scenario_file(dir + "/A1.3dmap", map_only) == "");
   CHECK(map_only.extent[0] == 896);

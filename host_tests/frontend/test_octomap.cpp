@@ -16,6 +16,7 @@
 #include "mpso_host/octomap.hpp"
 #include "mpso_host/scenario.hpp"
 #include "mpso_host/worldgen.hpp"
+#include "support/grid_compare.hpp"
 
 namespace {
 
@@ -254,11 +255,8 @@ TEST_CASE("octomap: a scenario written as .bt reads back to the same cells, keys
     REQUIRE(mpso_host::fill_grid(world, a) == mpso::Status::kOk);
     REQUIRE(mpso_host::fill_grid(back, b) == mpso::Status::kOk);
     REQUIRE(b.extent() == a.extent());
-    int differing = 0;
-    for (int z = 0; z < 25; ++z)
-      for (int y = 0; y < 25; ++y)
-        for (int x = 0; x < 25; ++x) differing += a.blocked(x, y, z) != b.blocked(x, y, z) ? 1 : 0;
-    CHECK(differing == 0);
+    CHECK(a.extent() == mpso::Cell{25, 25, 25});
+    CHECK(mpso_test::differing_cells(a, b) == 0);
     // OctoMap itself sees every cell known, at the key the convention says.
     octomap::OcTree t(res);
     std::istringstream in(bt);

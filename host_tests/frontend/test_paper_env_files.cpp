@@ -5,6 +5,7 @@
 
 #include "mpso/mpso.hpp"
 #include "mpso_host/scenario.hpp"
+#include "support/grid_compare.hpp"
 
 namespace {
 
@@ -20,11 +21,8 @@ void check_same_world(const std::string& file, const mpso::EnvironmentSpec& env)
   REQUIRE(mpso_host::fill_grid(s, from_file) == mpso::Status::kOk);
   REQUIRE(mpso::load_environment(env, compiled) == mpso::Status::kOk);
   REQUIRE(from_file.extent() == compiled.extent());
-  int differing = 0;
-  for (int z = 0; z < 25; ++z)
-    for (int y = 0; y < 25; ++y)
-      for (int x = 0; x < 25; ++x) differing += from_file.blocked(x, y, z) != compiled.blocked(x, y, z) ? 1 : 0;
-  CHECK(differing == 0);
+  CHECK(from_file.extent() == mpso::Cell{25, 25, 25});
+  CHECK(mpso_test::differing_cells(from_file, compiled) == 0);
   CHECK(from_file.occupied_count() > 0U);
 }
 

@@ -1,0 +1,20 @@
+// Two grids of the same extent, cell by cell: the number of cells blocked in
+// one and free in the other (0 when a round trip or a second source gives the
+// same world).
+#pragma once
+
+#include "mpso/cell.hpp"
+
+namespace mpso_test {
+
+template <class GridA, class GridB>
+int differing_cells(const GridA& a, const GridB& b) {
+  const mpso::Cell e = a.extent();
+  int differing = 0;
+  for (int z = 0; z < e.z; ++z)
+    for (int y = 0; y < e.y; ++y)
+      for (int x = 0; x < e.x; ++x) differing += a.blocked(x, y, z) != b.blocked(x, y, z) ? 1 : 0;
+  return differing;
+}
+
+}  // namespace mpso_test
