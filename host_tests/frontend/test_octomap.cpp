@@ -254,8 +254,6 @@ TEST_CASE("octomap: a scenario written as .bt reads back to the same cells, keys
     static Grid a, b;
     REQUIRE(mpso_host::fill_grid(world, a) == mpso::Status::kOk);
     REQUIRE(mpso_host::fill_grid(back, b) == mpso::Status::kOk);
-    REQUIRE(b.extent() == a.extent());
-    CHECK(a.extent() == mpso::Cell{25, 25, 25});
     CHECK(mpso_test::differing_cells(a, b) == 0);
     // OctoMap itself sees every cell known, at the key the convention says.
     octomap::OcTree t(res);

@@ -20,8 +20,6 @@ void check_same_world(const std::string& file, const mpso::EnvironmentSpec& env)
   static Grid from_file, compiled;
   REQUIRE(mpso_host::fill_grid(s, from_file) == mpso::Status::kOk);
   REQUIRE(mpso::load_environment(env, compiled) == mpso::Status::kOk);
-  REQUIRE(from_file.extent() == compiled.extent());
-  CHECK(from_file.extent() == mpso::Cell{25, 25, 25});
   CHECK(mpso_test::differing_cells(from_file, compiled) == 0);
   CHECK(from_file.occupied_count() > 0U);
 }

@@ -1,7 +1,9 @@
-// Two grids of the same extent, cell by cell: the number of cells blocked in
-// one and free in the other (0 when a round trip or a second source gives the
-// same world).
+// Two grids of one world, cell by cell: the same extent (required), and the
+// number of cells blocked in one and free in the other (0 when a round trip
+// or a second source gives the same world).
 #pragma once
+
+#include <doctest/doctest.h>
 
 #include "mpso/cell.hpp"
 
@@ -9,6 +11,7 @@ namespace mpso_test {
 
 template <class GridA, class GridB>
 int differing_cells(const GridA& a, const GridB& b) {
+  REQUIRE(b.extent() == a.extent());
   const mpso::Cell e = a.extent();
   int differing = 0;
   for (int z = 0; z < e.z; ++z)
