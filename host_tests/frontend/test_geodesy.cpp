@@ -15,6 +15,7 @@
 #include "mpso/xorshift.hpp"
 #include "mpso_host/geodesy.hpp"
 #include "mpso_host/result.hpp"
+#include "support/sample_result.hpp"
 #include "support/zurich_frame.hpp"
 
 namespace {
@@ -252,13 +253,7 @@ TEST_CASE("result JSON: metres and geodetic keys after waypoints, exact doubles"
       "\"limits\": {\"max_climb_deg\": null, \"max_descent_deg\": null, \"max_turn_deg\": null, \"min_turn_radius\": null}, "
       "\"tightest_turn_radius\": null, "
       "\"timings\": {\"plan_ms\": 0.0, \"reach_ms\": 0.0}}\n";
-  mpso_host::PlanResult r;
-  r.status = "ok";
-  r.length = 37.25F;
-  r.waypoints = {{2.0F, 2.0F, 2.0F}, {4.5F, 3.0F, 2.0F}, {23.0F, 23.0F, 23.0F}};
-  r.iterations = 120;
-  r.evaluations = 1210;
-  r.seed = 1;
+  mpso_host::PlanResult r = mpso_test::three_point_result({4.5F, 3.0F, 2.0F});
   Frame metres;
   metres.cell_size = 2.0;
   REQUIRE(mpso_host::apply_frame(metres, r).empty());

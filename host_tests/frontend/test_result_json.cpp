@@ -13,6 +13,7 @@
 
 #include "mpso/xorshift.hpp"
 #include "mpso_host/result.hpp"
+#include "support/sample_result.hpp"
 
 namespace {
 
@@ -131,13 +132,7 @@ TEST_CASE("format_lattice: every 1/256 lattice value of a grid up to 8192 cells 
 namespace {
 
 mpso_host::PlanResult sample_result() {
-  mpso_host::PlanResult r;
-  r.status = "ok";
-  r.length = 37.25F;
-  r.waypoints = {{2.0F, 2.0F, 2.0F}, {4.5F, 3.0F, 11.81640625F}, {23.0F, 23.0F, 23.0F}};
-  r.iterations = 120;
-  r.evaluations = 1210;
-  r.seed = 1;
+  mpso_host::PlanResult r = mpso_test::three_point_result({4.5F, 3.0F, 11.81640625F});
   r.stop_reason = "converged";
   r.preset = "tuned";
   r.particles = 10;
