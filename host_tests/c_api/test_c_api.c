@@ -232,13 +232,19 @@ static void test_grid_edit_mid_search(void) {
   CHECK(ended == edits);
 }
 
-static void test_unreachable(void) {
+/* Instance 0 on an x * y * z grid: `solid` filled, then `hole` cleared in it. */
+static mpso_instance* carved_world(int x, int y, int z, const mpso_box* solid, const mpso_box* hole) {
   mpso_instance* p = mpso_get_instance(0);
-  CHECK(mpso_grid_reset(p, 25, 25, 25) == MPSO_OK);
+  CHECK(mpso_grid_reset(p, x, y, z) == MPSO_OK);
+  CHECK(mpso_grid_fill_box(p, solid, 1) == MPSO_OK);
+  CHECK(mpso_grid_fill_box(p, hole, 0) == MPSO_OK);
+  return p;
+}
+
+static void test_unreachable(void) {
   const mpso_box shell = {{18, 18, 18}, {24, 24, 24}};
   const mpso_box hollow = {{19, 19, 19}, {23, 23, 23}};
-  CHECK(mpso_grid_fill_box(p, &shell, 1) == MPSO_OK);
-  CHECK(mpso_grid_fill_box(p, &hollow, 0) == MPSO_OK);
+  mpso_instance* p = carved_world(25, 25, 25, &shell, &hollow);
   const mpso_cell s = {2, 2, 2};
   const mpso_cell g = {21, 21, 21};
   CHECK(mpso_check_reachable(p, s, g) == MPSO_UNREACHABLE);
@@ -258,12 +264,9 @@ static void test_unreachable(void) {
  * far end: the swarm alone does not find the window, the guide always does.
  * After NO_PATH the readers return no points (no path through the wall). */
 static void test_wall_with_window(void) {
-  mpso_instance* p = mpso_get_instance(0);
-  CHECK(mpso_grid_reset(p, 20, 20, 10) == MPSO_OK);
   const mpso_box wall = {{10, 0, 0}, {10, 19, 9}};
   const mpso_box window = {{10, 17, 4}, {10, 18, 5}};
-  CHECK(mpso_grid_fill_box(p, &wall, 1) == MPSO_OK);
-  CHECK(mpso_grid_fill_box(p, &window, 0) == MPSO_OK);
+  mpso_instance* p = carved_world(20, 20, 10, &wall, &window);
   const mpso_cell s = {3, 2, 4};
   const mpso_cell g = {16, 2, 5};
   mpso_params guided, alone;
