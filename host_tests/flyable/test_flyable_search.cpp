@@ -98,6 +98,22 @@ mpso::Params limited(const Limits& l) {
   return p;
 }
 
+// One trial of a loop against the reference: its limits (the first `sets` of
+// kLimitSets in turn), its world (every third a slab with two boxes, the
+// others `boxes` + trial % `spread` boxes) and the reference's answer.
+struct Trial {
+  Limits limits;
+  World world;
+  mpso_ref::RefResult ref;
+};
+
+Trial make_trial(mpso::Xorshift32& rng, int trial, int sets, int boxes, int spread) {
+  const bool slab = trial % 3 == 2;
+  Trial t{kLimitSets[trial % sets], random_world(rng, slab ? 2 : boxes + trial % spread, slab), {}};
+  t.ref = reference(t.world, t.limits);
+  return t;
+}
+
 // The planner's path: every segment free by the reference's exact test, every limit kept (double angles).
 std::string planner_path_fault(const World& w, const Limits& l) {
   std::vector<std::array<double, 3>> pts;
@@ -130,10 +146,8 @@ void check_against_reference(mpso::FlyableStore& store, std::uint32_t direct) {
   mpso::Xorshift32 rng(2026U);
   int found = 0, proven_none = 0;
   for (int trial = 0; trial < 120; ++trial) {
-    const Limits l = kLimitSets[trial % 6];
-    const World w = random_world(rng, trial % 3 == 2 ? 2 : 6 + trial % 10, trial % 3 == 2);
+    const auto [l, w, ref] = make_trial(rng, trial, 6, 6, 10);
     CAPTURE(trial);
-    const mpso_ref::RefResult ref = reference(w, l);
     mpso::FlyableSearch<Grid> search;
     search.begin(g_grid, w.start, w.goal, mpso::FlightLimits(l.climb, l.descent, l.turn), store, direct);
     std::uint32_t units = 0;
@@ -194,10 +208,8 @@ TEST_CASE("flyable search: the planner answers ok exactly where the reference fi
   mpso::Xorshift32 rng(77U);
   int ok = 0, not_flyable = 0;
   for (int trial = 0; trial < 60; ++trial) {
-    const Limits l = kLimitSets[trial % 4];
-    const World w = random_world(rng, trial % 3 == 2 ? 2 : 8 + trial % 8, trial % 3 == 2);
+    const auto [l, w, ref] = make_trial(rng, trial, 4, 8, 8);
     CAPTURE(trial);
-    const mpso_ref::RefResult ref = reference(w, l);
     const mpso::Status st = g_planner.plan(g_grid, w.start, w.goal, limited(l), 1U, &g_guide, g_fly.get());
     if (ref.found) {
       REQUIRE(st == mpso::Status::kOk);
