@@ -70,7 +70,6 @@ void random_world(G& g, mpso::Xorshift32& rng, float density, const mpso::Cell& 
       for (int x = 0; x < extent.x; ++x)
         if (rng.uniform() < density) g.set(x, y, z);
 }
-void random_world(Grid& g, mpso::Xorshift32& rng, float density) { random_world(g, rng, density, {kEx, kEy, kEz}); }
 
 // A free cell of the extent, drawn at random (bounded: the worlds are at most
 // 70 % blocked, so 10,000 draws all landing on obstacles means a broken world).
@@ -86,6 +85,20 @@ mpso::Cell random_free_cell(const G& g, mpso::Xorshift32& rng) {
   FAIL("no free cell found in 10,000 draws");
   return mpso::Cell{0, 0, 0};
 }
+
+// A trial's world and ends: random_world() of `density`, then a free start
+// and a free goal drawn in it (in that order).
+struct Ends {
+  mpso::Cell start;
+  mpso::Cell goal;
+};
+template <class G>
+Ends random_trial(G& g, mpso::Xorshift32& rng, float density, const mpso::Cell& extent) {
+  random_world(g, rng, density, extent);
+  const mpso::Cell start = random_free_cell(g, rng);
+  return Ends{start, random_free_cell(g, rng)};
+}
+Ends random_trial(Grid& g, mpso::Xorshift32& rng, float density) { return random_trial(g, rng, density, {kEx, kEy, kEz}); }
 
 // Grows a begun wave to its end. Every layer but the last labels at least
 // one new cell, so a wave that is still growing after one call per cell of
@@ -120,9 +133,7 @@ TEST_CASE("guide wave: distances and reachability match a plain BFS, both kinds 
   mpso::GuideWave<Grid> wave;
   int reached = 0, unreached = 0, differ = 0;
   for (int trial = 0; trial < 60; ++trial) {
-    random_world(g_grid, rng, trial % 3 == 0 ? 0.68F : 0.25F);
-    const mpso::Cell start = random_free_cell(g_grid, rng);
-    const mpso::Cell goal = random_free_cell(g_grid, rng);
+    const auto [start, goal] = random_trial(g_grid, rng, trial % 3 == 0 ? 0.68F : 0.25F);
     int by_kind[2] = {0, 0};
     for (int kind = 0; kind < 2; ++kind) {
       const bool all = kind == 1;
@@ -156,9 +167,7 @@ TEST_CASE("guide wave on rows of three words: distances match a plain BFS, both 
   mpso::GuideWave<WideGrid> wave;
   int reached = 0, across_words = 0;
   for (int trial = 0; trial < 40; ++trial) {
-    random_world(g_wide, rng, trial % 4 == 0 ? 0.55F : 0.2F, {kWideEx, kWideEy, kWideEz});
-    const mpso::Cell start = random_free_cell(g_wide, rng);
-    const mpso::Cell goal = random_free_cell(g_wide, rng);
+    const auto [start, goal] = random_trial(g_wide, rng, trial % 4 == 0 ? 0.55F : 0.2F, {kWideEx, kWideEy, kWideEz});
     across_words += start.x / 32 != goal.x / 32 ? 1 : 0;
     for (int kind = 0; kind < 2; ++kind) {
       const bool all = kind == 1;
@@ -191,9 +200,7 @@ TEST_CASE("guide route: turning points give a free path when they fit, and stay 
   mpso::GuideWave<Grid> wave;
   int checked = 0, trimmed = 0;
   for (int trial = 0; trial < 60; ++trial) {
-    random_world(g_grid, rng, 0.3F);
-    const mpso::Cell start = random_free_cell(g_grid, rng);
-    const mpso::Cell goal = random_free_cell(g_grid, rng);
+    const auto [start, goal] = random_trial(g_grid, rng, 0.3F);
     for (int kind = 0; kind < 2; ++kind) {
       wave.begin(g_grid, goal, g_scratch, kind == 1 ? mpso::GuideMoves::kAll : mpso::GuideMoves::kFaces);
       grow_to_end(wave, g_grid, start);
