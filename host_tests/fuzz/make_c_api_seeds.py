@@ -89,9 +89,4 @@ for k in range(20):
     w.pick(k % 2).step(25)
 seeds["two-instances"] = w.b
 
-out = os.path.join(HERE, "corpus", "c_api")
-os.makedirs(out, exist_ok=True)
-for name, data in seeds.items():
-    with open(os.path.join(out, name), "wb") as f:
-        f.write(bytes(data))
-print(f"wrote {len(seeds)} seeds to {out}")
+seed_writer.write_inputs(os.path.join(HERE, "corpus", "c_api"), seeds, "seeds")

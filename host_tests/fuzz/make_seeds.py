@@ -137,16 +137,5 @@ for _ in range(5):
 w.u8(0)
 fixed["f3-lattice-overflow"] = bytes(w.b)
 
-out = os.path.join(HERE, "corpus", "core")
-os.makedirs(out, exist_ok=True)
-for name, data in seeds.items():
-    with open(os.path.join(out, name), "wb") as f:
-        f.write(data)
-print(f"wrote {len(seeds)} seeds to {out}")
-
-out = os.path.join(HERE, "regressions", "core")
-os.makedirs(out, exist_ok=True)
-for name, data in fixed.items():
-    with open(os.path.join(out, name), "wb") as f:
-        f.write(data)
-print(f"wrote {len(fixed)} regressions to {out}")
+seed_writer.write_inputs(os.path.join(HERE, "corpus", "core"), seeds, "seeds")
+seed_writer.write_inputs(os.path.join(HERE, "regressions", "core"), fixed, "regressions")
