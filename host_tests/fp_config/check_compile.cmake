@@ -3,6 +3,7 @@
 #         [-DEXPECT=<regex>] -P check_compile.cmake
 # Without EXPECT the compile must succeed; with it, it must fail with a message
 # that matches EXPECT (e.g. the name of the rejected flag).
+include(${CMAKE_CURRENT_LIST_DIR}/../support/expect_failure.cmake)
 string(REPLACE "|" ";" flags "${FLAGS}")
 execute_process(COMMAND ${COMPILER} ${flags} -fsyntax-only ${SOURCE}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
@@ -13,10 +14,5 @@ if(NOT DEFINED EXPECT OR EXPECT STREQUAL "")
     message(FATAL_ERROR "expected the compile to succeed")
   endif()
 else()
-  if(rc EQUAL 0)
-    message(FATAL_ERROR "expected the compile to fail with a message matching '${EXPECT}', it succeeded")
-  endif()
-  if(NOT out MATCHES "${EXPECT}")
-    message(FATAL_ERROR "the compile failed, but no message matches '${EXPECT}'")
-  endif()
+  mpso_expect_failure("the compile" "${rc}" "${out}" "${EXPECT}")
 endif()

@@ -6,6 +6,8 @@
 #         [-DEXPECT_CONFIGURE_FAILURE=<regex>] -P run_consumer.cmake
 # subdirectory mode also checks that the consumer's CTest has only its own
 # test and that no mpso program was built or installed.
+include(${CMAKE_CURRENT_LIST_DIR}/../support/expect_failure.cmake)
+
 function(run)
   string(REPLACE ";" " " shown "${ARGN}")
   message(STATUS "run: ${shown}")
@@ -34,12 +36,7 @@ endif()
 run(${CMAKE_COMMAND} ${args})
 if(DEFINED EXPECT_CONFIGURE_FAILURE)
   message(STATUS "${run_out}")
-  if(run_rc EQUAL 0)
-    message(FATAL_ERROR "consumer: the configure was expected to fail (${EXPECT_CONFIGURE_FAILURE}), it succeeded")
-  endif()
-  if(NOT run_out MATCHES "${EXPECT_CONFIGURE_FAILURE}")
-    message(FATAL_ERROR "consumer: the configure failed, but not with '${EXPECT_CONFIGURE_FAILURE}'")
-  endif()
+  mpso_expect_failure("consumer: the configure" "${run_rc}" "${run_out}" "${EXPECT_CONFIGURE_FAILURE}")
   return()
 endif()
 if(NOT run_rc EQUAL 0)
