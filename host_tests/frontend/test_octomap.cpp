@@ -158,14 +158,18 @@ TEST_CASE("octomap: a box in metres selects the voxels whose centres it holds") 
   CHECK_FALSE(g.blocked(1, 2, 0));
 
   // A box over unknown space only, or narrower than a voxel, or beyond the octree.
-  opt.bbox_min_m[0] = 10.0;
-  opt.bbox_max_m[0] = 12.0;
-  CHECK(mentions(error_of(bt, opt), "no known voxel inside the box"));
-  opt.bbox_min_m[0] = 0.3;
-  opt.bbox_max_m[0] = 0.7;
-  CHECK(mentions(error_of(bt, opt), "no voxel centre on the x axis"));
-  opt.bbox_max_m[0] = 1e9;
-  CHECK(mentions(error_of(bt, opt), "beyond the octree's range"));
+  const struct {
+    double x_min, x_max;
+    const char* error;
+  } refused[] = {{10.0, 12.0, "no known voxel inside the box"},
+                 {0.3, 0.7, "no voxel centre on the x axis"},
+                 {0.3, 1e9, "beyond the octree's range"}};
+  for (const auto& box : refused) {
+    opt.bbox_min_m[0] = box.x_min;
+    opt.bbox_max_m[0] = box.x_max;
+    CAPTURE(box.error);
+    CHECK(mentions(error_of(bt, opt), box.error));
+  }
 }
 
 TEST_CASE("octomap: start and goal in metres are the cells of the voxels holding them") {
