@@ -57,6 +57,31 @@ mpso::Params limited(float climb, float descent, float turn) {
   return p;
 }
 
+// One random case of a limit: its true angle (double precision) and the
+// excess FlightLimits gave it.
+struct LimitCase {
+  double angle;
+  float excess;
+};
+
+// 4000 cases of `limit` drawn by `draw(t)`: a case over the limit is never
+// passed, one more than 0.01 degrees under it never refused, and both
+// answers are common.
+template <class Draw>
+void check_cases_at(float limit, Draw draw) {
+  CAPTURE(limit);
+  int passed = 0, refused = 0;
+  for (int t = 0; t < 4000; ++t) {
+    const LimitCase c = draw(t);
+    CAPTURE(c.angle);
+    if (c.angle > static_cast<double>(limit)) REQUIRE(c.excess > 0.0F);  // never passes a broken limit
+    if (c.angle < static_cast<double>(limit) - 0.01) REQUIRE(c.excess == 0.0F);  // and the margin is small
+    (c.excess == 0.0F ? passed : refused) += 1;
+  }
+  CHECK(passed > 10);
+  CHECK(refused > 10);
+}
+
 // A wall across the grid, 7 cells high: the path must climb over it.
 void wall_world() {
   REQUIRE(g_grid.reset(25, 25, 25) == mpso::Status::kOk);
@@ -71,8 +96,7 @@ TEST_CASE("flight limits: a segment passes exactly when its climb or descent is 
   for (const float limit : limits) {
     const mpso::FlightLimits fl(limit, limit, 0.0F);
     REQUIRE(fl.any());
-    int passed = 0, refused = 0;
-    for (int t = 0; t < 4000; ++t) {
+    check_cases_at(limit, [&rng, &fl, limit](int t) {
       const mpso::Vec3 a = lattice_point(rng, 40.0F);
       mpso::Vec3 b = lattice_point(rng, 40.0F);
       if (t % 2 == 1) {
@@ -85,15 +109,10 @@ TEST_CASE("flight limits: a segment passes exactly when its climb or descent is 
       const double h = std::hypot(static_cast<double>(b.x() - a.x()), static_cast<double>(b.y() - a.y()));
       const double slope = std::fabs(std::atan2(static_cast<double>(b.z() - a.z()), h) * kDeg);
       const float e = fl.segment_excess(a, b);
-      CAPTURE(limit);
       CAPTURE(slope);
       REQUIRE(e >= 0.0F);
-      if (slope > static_cast<double>(limit)) REQUIRE(e > 0.0F);  // never passes a broken limit
-      if (slope < static_cast<double>(limit) - 0.01) REQUIRE(e == 0.0F);  // and the margin is small
-      (e == 0.0F ? passed : refused) += 1;
-    }
-    CHECK(passed > 10);
-    CHECK(refused > 10);
+      return LimitCase{slope, e};
+    });
   }
   // Climb and descent are separate limits.
   const mpso::FlightLimits climb_only(40.0F, 0.0F, 0.0F);
@@ -112,8 +131,7 @@ TEST_CASE("flight limits: a turn passes exactly when it is within the limit, acu
   for (const float limit : limits) {
     const mpso::FlightLimits fl(0.0F, 0.0F, limit);
     REQUIRE(fl.turns());
-    int passed = 0, refused = 0;
-    for (int t = 0; t < 4000; ++t) {
+    check_cases_at(limit, [&rng, &fl, limit](int t) {
       const mpso::Vec3 u = lattice_point(rng, 20.0F);
       mpso::Vec3 v = lattice_point(rng, 20.0F);
       if (t % 2 == 1) {
@@ -136,15 +154,8 @@ TEST_CASE("flight limits: a turn passes exactly when it is within the limit, acu
       double c = dot / (nu * nv);
       c = c > 1.0 ? 1.0 : (c < -1.0 ? -1.0 : c);
       const double turn = std::acos(c) * kDeg;
-      const float e = fl.turn_excess(u, v);
-      CAPTURE(limit);
-      CAPTURE(turn);
-      if (turn > static_cast<double>(limit)) REQUIRE(e > 0.0F);
-      if (turn < static_cast<double>(limit) - 0.01) REQUIRE(e == 0.0F);
-      (e == 0.0F ? passed : refused) += 1;
-    }
-    CHECK(passed > 10);
-    CHECK(refused > 10);
+      return LimitCase{turn, fl.turn_excess(u, v)};
+    });
   }
   const mpso::FlightLimits fl(0.0F, 0.0F, 75.0F);
   CHECK(fl.turn_excess(mpso::Vec3(1, 0, 0), mpso::Vec3(0, 1, 0)) > 0.0F);  // 90 deg
