@@ -25,6 +25,13 @@ std::size_t count(const std::string& svg, const std::string& what) {
   return n;
 }
 
+// How many times the profile draws each limit line, as "climb descent turn"
+// ("0 0 0": none; "1 1 1": each once).
+std::string limit_line_counts(const std::string& svg) {
+  return std::to_string(count(svg, "id=\"limit-climb\"")) + " " + std::to_string(count(svg, "id=\"limit-descent\"")) +
+         " " + std::to_string(count(svg, "id=\"limit-turn\""));
+}
+
 // Every "<g" closed by a "</g>", and never a close before its open.
 bool balanced_groups(const std::string& svg) {
   long depth = 0;
@@ -125,9 +132,7 @@ TEST_CASE("svg: the picture is well formed and has every panel") {
 
 TEST_CASE("svg profile: limit lines only when limits are set") {
   const std::string off = mpso_host::render_svg(small_world(), climb_then_level(), caption(0, 0, 0));
-  CHECK_FALSE(has(off, "id=\"limit-climb\""));
-  CHECK_FALSE(has(off, "id=\"limit-descent\""));
-  CHECK_FALSE(has(off, "id=\"limit-turn\""));
+  CHECK(limit_line_counts(off) == "0 0 0");
   CHECK(has(off, "no climb limit"));
   CHECK(has(off, "no turn limit"));
   // 90 degrees and more is no slope limit, 180 and more no turn limit, as in FlightLimits.
@@ -136,9 +141,7 @@ TEST_CASE("svg profile: limit lines only when limits are set") {
 
   const std::string on = mpso_host::render_svg(small_world(), climb_then_level(), caption(50, 30, 60));
   CHECK(well_formed(on));
-  CHECK(count(on, "id=\"limit-climb\"") == 1);
-  CHECK(count(on, "id=\"limit-descent\"") == 1);
-  CHECK(count(on, "id=\"limit-turn\"") == 1);
+  CHECK(limit_line_counts(on) == "1 1 1");
   CHECK(has(on, "climb limit 50\u00b0"));
   CHECK(has(on, "descent limit 30\u00b0"));
   // Within every limit: nothing flagged.
@@ -147,9 +150,7 @@ TEST_CASE("svg profile: limit lines only when limits are set") {
   CHECK_FALSE(has(on, "class=\"warnband\""));
 
   const std::string climb_only = mpso_host::render_svg(small_world(), climb_then_level(), caption(50, 0, 0));
-  CHECK(has(climb_only, "id=\"limit-climb\""));
-  CHECK_FALSE(has(climb_only, "id=\"limit-descent\""));
-  CHECK_FALSE(has(climb_only, "id=\"limit-turn\""));
+  CHECK(limit_line_counts(climb_only) == "1 0 0");
 }
 
 TEST_CASE("svg profile: a segment over a limit is drawn in the warning colour") {
