@@ -5,12 +5,21 @@
 find_package(nlohmann_json 3 REQUIRED)
 add_subdirectory(scenario)
 
+# The SVG picture, one file per view (src/svg/panels.hpp): document.cpp lays out the page.
 add_library(mpso_host_io STATIC
   src/result_json.cpp
-  src/svg_render.cpp
+  src/svg/document.cpp
+  src/svg/elements.cpp
+  src/svg/window.cpp
+  src/svg/faces.cpp
+  src/svg/view_3d.cpp
+  src/svg/flat_views.cpp
+  src/svg/profile.cpp
+  src/svg/convergence.cpp
   src/flight_profile.cpp)
 add_library(mpso::host_io ALIAS mpso_host_io)
 target_include_directories(mpso_host_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(mpso_host_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)  # visible_text.hpp
 target_compile_features(mpso_host_io PUBLIC cxx_std_17)
 target_link_libraries(mpso_host_io PUBLIC mpso::scenario mpso::core nlohmann_json::nlohmann_json PRIVATE mpso::warnings)
 
