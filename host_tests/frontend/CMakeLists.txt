@@ -141,6 +141,21 @@ cli_test(svg_env2 --expect 0 --file-contains ${WORK}/env2.svg "</svg>"
 cli_test(svg_urban64 --expect 0 --skip-no-path --world ${GEN} urban 64 4 ${WORK}/svg-urban-64.json
   --file-contains ${WORK}/urban64.svg "</svg>" -- ${PLAN} ${WORK}/svg-urban-64.json --svg ${WORK}/urban64.svg)
 set_tests_properties(frontend_cli_svg_urban64 PROPERTIES SKIP_RETURN_CODE 77)
+# The committed pictures (README) are what mpso-plan draws, to the byte, with
+# the options they were drawn with; the last test shows the comparison can fail.
+function(committed_picture name picture)
+  add_test(NAME frontend_picture_${name}
+    COMMAND ${CMAKE_COMMAND} -DPLAN=${PLAN} -DROOT=${PROJECT_SOURCE_DIR} -DPICTURE=${picture}
+            -DOUT=${WORK}/picture-${name}.svg "-DARGS=${ARGN}" -P ${CMAKE_CURRENT_SOURCE_DIR}/committed_picture.cmake)
+endfunction()
+committed_picture(paper_env1 bench/scenarios/paper-env1.svg bench/scenarios/paper-env1.json)
+committed_picture(paper_env2 bench/scenarios/paper-env2.svg bench/scenarios/paper-env2.json)
+committed_picture(paper_env2_limits bench/scenarios/paper-env2-limits.svg
+  bench/scenarios/paper-env2-framed.json --max-climb 40 --max-descent 30 --max-turn 75)
+add_test(NAME frontend_picture_detects_difference
+  COMMAND ${CMAKE_COMMAND} -DPLAN=${PLAN} -DROOT=${PROJECT_SOURCE_DIR} -DPICTURE=bench/scenarios/paper-env2.svg
+          -DOUT=${WORK}/picture-changed.svg -DARGS=bench/scenarios/paper-env2.json -DEXPECT_DIFFERENCE=ON
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/committed_picture.cmake)
 
 # --- Moving AI A1 (a missing data set fails, see MPSO_ALLOW_MISSING_MOVINGAI_DATA) ---
 if(MPSO_FRONTEND_MOVINGAI_TESTS)
