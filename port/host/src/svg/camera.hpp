@@ -57,4 +57,8 @@ struct Camera {
   }
 };
 
+// The 3D view's camera. render_svg counts the faces it would show before it
+// picks the 3D view, so both must look from the same direction.
+inline Camera view_3d_camera() { return Camera(-58.0, 26.0); }
+
 }  // namespace mpso_host::svg

@@ -101,7 +101,7 @@ std::string render_svg(const Scenario& s, const PlanResult& r, const SvgCaption&
   if (voxel_view) {
     v = rasterize(s, win);
     // Count exposed faces cheaply first: a city of a million faces is no picture.
-    voxel_view = count_faces(v, Camera(-58.0, 26.0), kMaxFaces) <= kMaxFaces;
+    voxel_view = count_faces(v, view_3d_camera(), kMaxFaces) <= kMaxFaces;
   }
   if (voxel_view) {
     o += "<g id=\"view3d\">\n";

@@ -183,7 +183,7 @@ std::string legend_3d(double x, double y) {
 }
 
 std::string view_3d(const Scenario& s, const Voxels& v, const PlanResult& r, const Rect& area) {
-  Camera cam(-58.0, 26.0);
+  Camera cam = view_3d_camera();
   const Window& w = v.win;
   // More room on the left: the z axis and its labels stand left of the volume.
   const Rect inner{area.x + 60.0, area.y + 50.0, area.w - 90.0, area.h - 80.0};
