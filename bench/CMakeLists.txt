@@ -11,7 +11,8 @@ set(MPSO_MOVINGAI_DIR "${PROJECT_SOURCE_DIR}/../shared/data/movingai" CACHE PATH
 
 # The harness. OMPL is optional: without it the OMPL columns are left out.
 find_package(ompl QUIET)
-add_executable(mpso-bench src/main.cpp)
+add_executable(mpso-bench src/main.cpp src/command_line.cpp src/families.cpp src/runners.cpp src/bench_output.cpp
+                          src/measuring.cpp)
 # mpso_host_cli: the tools' command-line support (CLI11, port/host/src/cli_support.hpp).
 target_link_libraries(mpso-bench PRIVATE mpso::bench_refs mpso_host_cli mpso::warnings)
 target_compile_definitions(mpso-bench PRIVATE MPSO_MOVINGAI_DIR="${MPSO_MOVINGAI_DIR}")
