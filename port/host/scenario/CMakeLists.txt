@@ -5,7 +5,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(octomap REQUIRED)
 
 add_library(mpso_scenario STATIC
-  src/scenario_json.cpp
+  src/scenario_json_reader.cpp
+  src/scenario_json_fields.cpp
+  src/scenario_json_writer.cpp
   src/scenario_files.cpp
   src/octomap_io.cpp
   src/worldgen.cpp)
