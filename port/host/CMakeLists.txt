@@ -15,9 +15,9 @@ target_compile_features(mpso_host_io PUBLIC cxx_std_17)
 target_link_libraries(mpso_host_io PUBLIC mpso::scenario mpso::core nlohmann_json::nlohmann_json PRIVATE mpso::warnings)
 
 # The command-line options and map loading mpso-plan and mpso-convert share;
-# src/cli_support.hpp (CLI11, Debian libcli11-dev) is every tool's command line.
+# src/cli_support.hpp/.cpp (CLI11, Debian libcli11-dev) is every tool's command line.
 find_package(CLI11 REQUIRED)
-add_library(mpso_host_cli STATIC src/cli_options.cpp src/map_input.cpp src/replan_events.cpp)
+add_library(mpso_host_cli STATIC src/cli_support.cpp src/cli_options.cpp src/map_input.cpp src/replan_events.cpp)
 target_include_directories(mpso_host_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(mpso_host_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mpso_host_cli PUBLIC mpso::scenario CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE mpso::warnings)

@@ -182,21 +182,17 @@ std::string parse_cli(int argc, char** argv, CliOptions& out) {
       ->check(WordList({"obstacles", "ground", "faces"}))
       ->capture_default_str()
       ->group(constraints);
-  app.add_option("--max-climb", out.max_climb, "steepest climb, degrees 0..90, 0 = none")
-      ->type_name("DEG")
-      ->transform(Real(0.0, 90.0, "degrees"))
-      ->capture_default_str()
-      ->group(constraints);
-  app.add_option("--max-descent", out.max_descent, "steepest descent, degrees 0..90, 0 = none")
-      ->type_name("DEG")
-      ->transform(Real(0.0, 90.0, "degrees"))
-      ->capture_default_str()
-      ->group(constraints);
-  app.add_option("--max-turn", out.max_turn, "sharpest turn, degrees 0..180, 0 = none")
-      ->type_name("DEG")
-      ->transform(Real(0.0, 180.0, "degrees"))
-      ->capture_default_str()
-      ->group(constraints);
+  // A flight limit in degrees, 0..most.
+  const auto limit = [&app, constraints](const char* name, double& field, const char* help, double most) {
+    app.add_option(name, field, help)
+        ->type_name("DEG")
+        ->transform(Real(0.0, most, "degrees"))
+        ->capture_default_str()
+        ->group(constraints);
+  };
+  limit("--max-climb", out.max_climb, "steepest climb, degrees 0..90, 0 = none", 90.0);
+  limit("--max-descent", out.max_descent, "steepest descent, degrees 0..90, 0 = none", 90.0);
+  limit("--max-turn", out.max_turn, "sharpest turn, degrees 0..180, 0 = none", 180.0);
   CLI::Option* radius = app.add_option("--min-turn-radius", out.min_turn_radius,
                                        "fixed-wing turn radius, cells 0..16384, 0 = none")
                             ->type_name("R")

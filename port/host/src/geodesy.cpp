@@ -49,6 +49,44 @@ GeographicLib::LocalCartesian make_local(const Frame& f) {
 
 std::string failed(const std::exception& ex) { return std::string("geodesy failed: ") + ex.what(); }
 
+// Every point of `from` through `convert(lc, point, result)` on the frame's
+// local Cartesian system; `convert` returns "" or what is wrong with the
+// point. All or nothing into `to`.
+template <class Convert>
+std::string through_local(const Frame& f, const std::vector<Vec3>& from, std::vector<Vec3>& to,
+                          const Convert& convert) {
+  try {
+    std::string e = need_geodetic(f);
+    if (!e.empty()) return e;
+    const GeographicLib::LocalCartesian lc = make_local(f);
+    std::vector<Vec3> out;
+    out.reserve(from.size());
+    for (const Vec3& p : from) {
+      Vec3 q{};
+      e = convert(lc, p, q);
+      if (!e.empty()) return e;
+      out.push_back(q);
+    }
+    to = std::move(out);
+    return "";
+  } catch (const std::exception& ex) {
+    return failed(ex);
+  }
+}
+
+// One point through the list form `convert(list, results)`.
+template <class Convert>
+std::string one_point(const Vec3& p, Vec3& result, const Convert& convert) {
+  try {
+    std::vector<Vec3> out;
+    std::string e = convert(std::vector<Vec3>{p}, out);
+    if (e.empty()) result = out[0];
+    return e;
+  } catch (const std::exception& ex) {
+    return failed(ex);
+  }
+}
+
 }  // namespace
 
 std::string validate_frame(const Frame& f) {
@@ -116,68 +154,34 @@ std::string cells_to_enu(const Frame& f, const std::vector<std::array<float, 3>>
 }
 
 std::string enu_to_geodetic(const Frame& f, const std::vector<Vec3>& enu_m, std::vector<Vec3>& lla) {
-  try {
-    std::string e = need_geodetic(f);
-    if (!e.empty()) return e;
-    const GeographicLib::LocalCartesian lc = make_local(f);
-    std::vector<Vec3> out;
-    out.reserve(enu_m.size());
-    for (const Vec3& p : enu_m) {
-      if (!finite3(p)) return "a point in metres is not finite";
-      Vec3 g{};
-      lc.Reverse(p[0], p[1], p[2], g[0], g[1], g[2]);
-      if (!finite3(g)) return "a point in metres has no geodetic position";
-      out.push_back(g);
-    }
-    lla = std::move(out);
-    return "";
-  } catch (const std::exception& ex) {
-    return failed(ex);
-  }
+  return through_local(f, enu_m, lla, [](const GeographicLib::LocalCartesian& lc, const Vec3& p, Vec3& g) {
+    if (!finite3(p)) return std::string("a point in metres is not finite");
+    lc.Reverse(p[0], p[1], p[2], g[0], g[1], g[2]);
+    if (!finite3(g)) return std::string("a point in metres has no geodetic position");
+    return std::string();
+  });
 }
 
 std::string geodetic_to_enu(const Frame& f, const std::vector<Vec3>& lla, std::vector<Vec3>& enu_m) {
-  try {
-    std::string e = need_geodetic(f);
+  return through_local(f, lla, enu_m, [](const GeographicLib::LocalCartesian& lc, const Vec3& g, Vec3& p) {
+    std::string e = check_lla(g);
     if (!e.empty()) return e;
-    const GeographicLib::LocalCartesian lc = make_local(f);
-    std::vector<Vec3> out;
-    out.reserve(lla.size());
-    for (const Vec3& g : lla) {
-      e = check_lla(g);
-      if (!e.empty()) return e;
-      Vec3 p{};
-      lc.Forward(g[0], g[1], g[2], p[0], p[1], p[2]);
-      if (!finite3(p)) return "a geodetic point has no position in metres";
-      out.push_back(p);
-    }
-    enu_m = std::move(out);
-    return "";
-  } catch (const std::exception& ex) {
-    return failed(ex);
-  }
+    lc.Forward(g[0], g[1], g[2], p[0], p[1], p[2]);
+    if (!finite3(p)) return std::string("a geodetic point has no position in metres");
+    return std::string();
+  });
 }
 
 std::string enu_to_geodetic(const Frame& f, const Vec3& enu_m, Vec3& lla) {
-  try {
-    std::vector<Vec3> out;
-    std::string e = enu_to_geodetic(f, std::vector<Vec3>{enu_m}, out);
-    if (e.empty()) lla = out[0];
-    return e;
-  } catch (const std::exception& ex) {
-    return failed(ex);
-  }
+  return one_point(enu_m, lla, [&f](const std::vector<Vec3>& in, std::vector<Vec3>& out) {
+    return enu_to_geodetic(f, in, out);
+  });
 }
 
 std::string geodetic_to_enu(const Frame& f, const Vec3& lla, Vec3& enu_m) {
-  try {
-    std::vector<Vec3> out;
-    std::string e = geodetic_to_enu(f, std::vector<Vec3>{lla}, out);
-    if (e.empty()) enu_m = out[0];
-    return e;
-  } catch (const std::exception& ex) {
-    return failed(ex);
-  }
+  return one_point(lla, enu_m, [&f](const std::vector<Vec3>& in, std::vector<Vec3>& out) {
+    return geodetic_to_enu(f, in, out);
+  });
 }
 
 std::string apply_frame(const Frame& f, PlanResult& r) {

@@ -99,24 +99,22 @@ ojson lattice_value(float v) { return std::isfinite(v) ? number(static_cast<doub
 // To 1 us: timings are measurements, their last digits noise.
 ojson milliseconds(double ms) { return ojson(std::round(ms * 1000.0) / 1000.0); }
 
-ojson lattice_points(const std::vector<std::array<float, 3>>& pts) {
+// Points as arrays of their coordinates, each written by `value`.
+template <class Point, class Value>
+ojson point_array(const std::vector<Point>& pts, const Value& value) {
   ojson list = ojson::array();
-  for (const auto& p : pts) {
+  for (const Point& p : pts) {
     ojson q = ojson::array();
-    for (const float c : p) q.push_back(lattice_value(c));
+    for (const auto c : p) q.push_back(value(c));
     list.push_back(q);
   }
   return list;
 }
 
+ojson lattice_points(const std::vector<std::array<float, 3>>& pts) { return point_array(pts, lattice_value); }
+
 ojson point_list(const std::vector<std::array<double, 3>>& pts) {
-  ojson a = ojson::array();
-  for (const auto& p : pts) {
-    ojson q = ojson::array();
-    for (const double c : p) q.push_back(ojson(c));
-    a.push_back(q);
-  }
-  return a;
+  return point_array(pts, [](double c) { return ojson(c); });
 }
 
 // Scalars as nlohmann prints them; containers on one line with spaces.
