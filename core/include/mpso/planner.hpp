@@ -9,7 +9,11 @@
 //
 // The parts: the swarm and its phase machine are this class; the path costs
 // are PathEvaluator's, the local search on gbest GbestRefiner's, the guide
-// routes GuideSeeder's.
+// routes GuideSeeder's. This file holds the class, its public interface and
+// its state; the members that do the work are defined in the files it
+// includes at its end: the swarm (planner_swarm.hpp), the routes it is
+// given and the end of a search (planner_routes.hpp), the replan
+// (planner_replan.hpp).
 //
 // Every member starts as zero bits: a Planner (like the grid and the
 // scratch) is constant-initialised into .bss when it is a static object, with
@@ -37,8 +41,7 @@
 #include "mpso/params.hpp"
 #include "mpso/path_cost.hpp"
 #include "mpso/path_evaluator.hpp"
-#include "mpso/replan_path.hpp"
-#include "mpso/segment.hpp"
+#include "mpso/point_store.hpp"
 #include "mpso/status.hpp"
 #include "mpso/stop_reason.hpp"
 #include "mpso/vec3.hpp"
@@ -125,83 +128,10 @@ class Planner {
   // was built, or the last start or replan was refused), or what start()
   // refuses for `from` and the goal (outside, blocked, the same cell); a
   // refused replan leaves no path behind.
-  Status replan_start(const Grid& grid, const Cell& from, std::uint32_t seed) {
-    if (phase_ == Phase::kIdle || !have_gbest_) return refuse(Status::kNoEarlierSearch);
-    const Status valid = validate(grid, from, goal_cell_, params_);
-    if (valid != Status::kOk) return refuse(valid);
-    // A full plan only after the path's arrays are off the stack (the
-    // static stack bound sums the deepest chain).
-    if (!replan_ahead(grid, from, seed)) widen();
-    return Status::kOk;
-  }
+  Status replan_start(const Grid& grid, const Cell& from, std::uint32_t seed);
 
- private:
-  // The replan's first part (`from` and the goal validated): the path ahead
-  // kept, or a detour begun; false when it must widen to a full plan.
-  bool replan_ahead(const Grid& grid, const Cell& from, std::uint32_t seed) {
-    // The last path, then the part of it still ahead of the vehicle.
-    Vec3 points[static_cast<std::size_t>(MaxWaypoints) + 2U];
-    int count = 0;
-    points[count++] = eval_.start();
-    for (int i = 0; i < waypoints(); ++i) points[count++] = gbest_.col(i);
-    points[count++] = eval_.goal();
-    const Vec3 here = cell_centre(from);
-    const int seg = nearest_segment(points, count, here);
-    // From the vehicle's cell centre straight to the next waypoint, then on;
-    // if that is not free, back onto the path first (the point of it nearest
-    // the centre, on the waypoint lattice).
-    Vec3 onto = nearest_on_segment(here, points[seg], points[seg + 1]);
-    Evaluator::snap(onto);
-    Vec3 path[static_cast<std::size_t>(MaxWaypoints) + 2U];
-    int ahead = 0;
-    path[ahead++] = here;
-    for (int i = seg + 1; i < count; ++i)
-      if (ahead > 1 || !(points[i] == here)) path[ahead++] = points[i];
-    if (ahead < 2) path[ahead++] = eval_.goal();  // `from` is where the last path ended
-    const Params last = params_;  // a copy: setup() assigns params_
-    (void)setup(grid, from, goal_cell_, last, seed, guide_.scratch(), fly_lent_);  // validated above
-    seed_ = seed;
-    replan_ = Replan::kKept;
-    evaluate_ahead(path, ahead);
-    if (!gbest_cost_.feasible() && !(onto == here) && !(onto == path[1]) && ahead - 1 <= MaxWaypoints) {
-      for (int i = ahead; i > 1; --i) path[i] = path[i - 1];
-      path[1] = onto;
-      evaluate_ahead(path, ++ahead);
-    }
-    if (gbest_cost_.feasible()) {
-      begin_refining();
-      return true;
-    }
-    const int cut = blocked_segment(grid, path, ahead);
-    if (cut < 0 || !guide_.available()) return false;  // free but over the flight limits, or no scratch for a detour
-    replan_ = Replan::kRepaired;
-    detour_from_ = cut;
-    detour_to_ = rejoin(grid, path, ahead, cut);
-    for (int i = 1; i + 1 < ahead; ++i) fly_route_.col(i - 1) = path[i];  // free until a widened search's lattice
-    ahead_count_ = ahead;
-    detour_before_ = cell_at(path[cut]);
-    detour_after_ = cell_at(first_free_after(grid, path[detour_to_ - 1], path[detour_to_]));
-    guide_.begin(eval_.grid(), detour_after_, 0);
-    phase_ = Phase::kDetour;
-    return true;
-  }
-
-  // gbest becomes path[0..count) (its first point the search's start),
-  // evaluated.
-  void evaluate_ahead(const Vec3* path, int count) {
-    if (count - 2 > waypoints()) eval_.set_waypoints(count - 2);
-    spread_along(path + 1, count - 2, gbest_);
-    ++evaluations_;
-    gbest_cost_ = eval_.evaluate(gbest_);
-    have_gbest_ = true;
-  }
-
- public:
   // replan_start() and step() to the end in one call.
-  Status replan(const Grid& grid, const Cell& from, std::uint32_t seed) {
-    const Status s = replan_start(grid, from, seed);
-    return s == Status::kOk ? step_to_end() : s;
-  }
+  Status replan(const Grid& grid, const Cell& from, std::uint32_t seed);
 
   // How the last search began: a plan (kNone), or a replan that kept the
   // path ahead, repaired it with a detour, or widened to a full plan.
@@ -263,14 +193,6 @@ class Planner {
     for (int& c : route_turns_) c = 0;
     phase_ = Phase::kInit;
     return Status::kOk;
-  }
-
-  // A refused replan: like a refused start, no path behind.
-  Status refuse(Status why) {
-    phase_ = Phase::kIdle;
-    have_gbest_ = false;
-    replan_ = Replan::kNone;
-    return why;
   }
 
  public:
@@ -424,489 +346,49 @@ class Planner {
     return ok ? Status::kOk : Status::kInvalidParameter;
   }
 
+  // The swarm (planner_swarm.hpp).
   // --- one unit of work each ---------------------------------------------
+  int guide_particle(int pass) const;
+  bool guide_seeded(int k) const;
+  void init_particle(int k);
+  void move_particle(int k);
+  void finish_iteration_work(bool count_iteration);
+  bool refine_only() const;
+  // --- helpers ------------------------------------------------------------
+  void sort_along_route(Waypoints& x) const;
+  float along(const Vec3& p, const Vec3& dir) const;
+  void settle(Waypoints& x) const;
+  void repair(Vec3& p) const;
+  void offer_gbest(const Waypoints& x, const PathCost& c);
 
-  // Guide pass p (0: face wave, 1: diagonal wave) seeds particle p + 1; its
-  // turning points wait in that particle's first columns until it is placed.
-  int guide_particle(int pass) const { return params_.particles > pass + 1 ? pass + 1 : 0; }
-  bool guide_seeded(int k) const {
-    for (int pass = 0; pass < guide_seeded_; ++pass)
-      if (k == guide_particle(pass)) return true;
-    return false;
-  }
+  // The guide and lattice routes, and the end of the search (planner_routes.hpp).
+  void finish_guide();
+  void grow_waypoints(int n);
+  void spread_along(const Vec3* turns, int m, Waypoints& out) const;
+  static bool exact_midpoint(const Vec3& a, const Vec3& b);
+  void finish(StopReason why);
+  void begin_flyable();
+  void finish_flyable();
 
-  void init_particle(int k) {
-    Waypoints& x = x_[k];
-    const int n = waypoints();
-    const Vec3 origin = eval_.start();
-    const Vec3 target = eval_.goal();
-    if (guide_seeded(k)) {
-      const int pass = k == guide_particle(1) && guide_seeded_ > 1 ? 1 : 0;
-      Vec3 turns[static_cast<std::size_t>(MaxWaypoints)];
-      for (int i = 0; i < route_turns_[pass]; ++i) turns[i] = x.col(i);
-      spread_along(turns, route_turns_[pass], x);
-    } else if (params_.straight_line_particle && k == 0) {
-      for (int i = 0; i < n; ++i) {
-        const float f = static_cast<float>(i + 1) / static_cast<float>(n + 1);
-        x.col(i) = origin + f * (target - origin);
-      }
-    } else {
-      for (int i = 0; i < n; ++i)
-        for (int a = 0; a < 3; ++a) x(a, i) = rng_.uniform(init_lo_(a), init_hi_(a));
-      sort_along_route(x);
-    }
-    for (int i = 0; i < n; ++i)
-      for (int a = 0; a < 3; ++a) v_[k](a, i) = rng_.uniform(-params_.max_speed, params_.max_speed);
-    settle(x);
-    ++evaluations_;
-    cost_[k] = eval_.evaluate(x);
-    pbest_[k] = x;
-    pbest_cost_[k] = cost_[k];
-    improved_[k] = true;
-    offer_gbest(pbest_[k], pbest_cost_[k]);
-  }
-
-  void move_particle(int k) {
-    Waypoints& x = x_[k];
-    Waypoints& v = v_[k];
-    const int n = waypoints();
-    const float w = (params_.adaptive_inertia && improved_[k]) ? params_.inertia_improved : params_.inertia;
-    const float vmax = params_.max_speed;
-    for (int i = 0; i < n; ++i) {
-      for (int a = 0; a < 3; ++a) {
-        const float r1 = rng_.uniform();
-        const float r2 = rng_.uniform();
-        const float xi = x(a, i);
-        float vi = w * v(a, i);
-        vi = vi + params_.c1 * r1 * (pbest_[k](a, i) - xi);
-        vi = vi + params_.c2 * r2 * (gbest_(a, i) - xi);
-        vi = vi > vmax ? vmax : (vi < -vmax ? -vmax : vi);
-        v(a, i) = vi;
-        x(a, i) = xi + vi;
-      }
-    }
-    settle(x);
-    ++evaluations_;
-    cost_[k] = eval_.evaluate(x, pbest_cost_[k].blocked_cells);  // worse than pbest: no need to finish
-    improved_[k] = cost_[k] < pbest_cost_[k];
-    if (improved_[k]) {
-      pbest_[k] = x;
-      pbest_cost_[k] = cost_[k];
-      offer_gbest(pbest_[k], pbest_cost_[k]);
-    }
-  }
-
-  // A guide wave has ended. Before the swarm (guide_first) its route waits
-  // for its particle; as the guide_after fallback it is offered to gbest at
-  // once. A wave that proved the goal unreachable ends the search.
-  void finish_guide() {
-    const bool before_swarm = !has_gbest();
-    const int pass = guide_.pass();
-    phase_ = before_swarm ? Phase::kInit : Phase::kSwarm;
-    cursor_ = 0;
-    Vec3 turns[static_cast<std::size_t>(MaxWaypoints)];
-    const int m = guide_.take_route(start_cell_, goal_cell_, turns);
-    if (m < 0) {
-      finish(StopReason::kProvenUnreachable);
-      return;
-    }
-    if (before_swarm) {
-      Waypoints& x = x_[guide_particle(pass)];
-      for (int i = 0; i < m; ++i) x.col(i) = turns[i];
-      route_turns_[pass] = m;
-      guide_seeded_ = pass + 1;
-      if (m > waypoints()) eval_.set_waypoints(m);  // every particle gets the room the route needs
-    } else {
-      if (m > waypoints()) grow_waypoints(m);
-      Waypoints guide;
-      spread_along(turns, m, guide);
-      ++evaluations_;
-      offer_gbest(guide, eval_.evaluate(guide));
-    }
-    // The face wave's and the diagonal wave's routes often go different ways
-    // round a building; the swarm keeps whichever is shorter.
-    if (pass == 0 && params_.guide_diagonal && (!before_swarm || params_.particles > 2)) {
-      guide_.begin(eval_.grid(), goal_cell_, 1);
-      phase_ = Phase::kGuide;
-      return;
-    }
-    if (before_swarm) {
-      begin_flyable();
-      return;
-    }
-    // Restart the swarm around the best route.
-    for (int k = 0; k < params_.particles; ++k) {
-      for (int i = 0; i < waypoints(); ++i)
-        for (int a = 0; a < 3; ++a) x_[k](a, i) = gbest_(a, i) + rng_.uniform(-1.0F, 1.0F);
-      settle(x_[k]);
-    }
-  }
-
-  // The guide_after fallback found a route with more turning points than the
-  // swarm's n: gbest keeps its path with n' > n points (its segments split,
-  // one evaluation), every pbest becomes that path, the new velocity columns
-  // start at rest.
-  void grow_waypoints(int n) {
-    const int old = waypoints();
-    Vec3 pts[static_cast<std::size_t>(MaxWaypoints)];
-    for (int i = 0; i < old; ++i) pts[i] = gbest_.col(i);
-    eval_.set_waypoints(n);
-    spread_along(pts, old, gbest_);
-    ++evaluations_;
-    gbest_cost_ = eval_.evaluate(gbest_);
-    for (int k = 0; k < params_.particles; ++k) {
-      for (int i = old; i < n; ++i) v_[k].col(i) = Vec3::Zero();
-      pbest_[k] = gbest_;
-      pbest_cost_[k] = gbest_cost_;
-    }
-  }
-
-  // Fills the particle's n waypoints from m turning points: the longest
-  // segment is split at its midpoint (exact on the lattice, so the halves
-  // of a free segment stay free) until there are n.
-  void spread_along(const Vec3* turns, int m, Waypoints& out) const {
-    Vec3 pts[static_cast<std::size_t>(MaxWaypoints) + 2U];
-    int count = 0;
-    pts[count++] = eval_.start();
-    for (int i = 0; i < m; ++i) pts[count++] = turns[i];
-    pts[count++] = eval_.goal();
-    while (count < waypoints() + 2) {
-      int longest = 0;
-      float best = -1.0F;
-      for (int j = 0; j + 1 < count; ++j) {
-        const float len = segment_length(pts[j], pts[j + 1]);
-        if (len > best && exact_midpoint(pts[j], pts[j + 1])) {
-          best = len;
-          longest = j;
-        }
-      }
-      // With no exact midpoint left, a repeated point (a zero-length segment) is still free.
-      const Vec3 mid = best >= 0.0F ? Vec3(0.5F * (pts[longest] + pts[longest + 1])) : pts[longest];
-      for (int j = count; j > longest + 1; --j) pts[j] = pts[j - 1];
-      pts[longest + 1] = mid;
-      ++count;
-    }
-    for (int i = 0; i < waypoints(); ++i) out.col(i) = pts[i + 1];
-  }
-
-  static bool exact_midpoint(const Vec3& a, const Vec3& b) {
-    LatticePoint la{}, lb{};
-    if (!to_lattice(a, la) || !to_lattice(b, lb)) return false;
-    return ((la.x + lb.x) % 2 == 0) && ((la.y + lb.y) % 2 == 0) && ((la.z + lb.z) % 2 == 0);
-  }
-
-  void finish_iteration_work(bool count_iteration) {
-    cursor_ = refine_begin();
-    phase_ = Phase::kSwarm;
-    if (count_iteration) ++iteration_;
-    // The error factor measures the progress of free paths: of their excess
-    // over the flight limits while they break them, of their length after.
-    const PathCost best = best_cost();
-    const bool on_length = best.feasible();
-    const float measure = on_length ? best.length : best.excess;
-    if (on_length != stall_on_length_) {
-      stall_on_length_ = on_length;
-      stall_reference_ = -1.0F;
-    }
-    if (!best.collision_free()) {
-      stall_reference_ = -1.0F;
-      stall_since_ = iteration_;
-      if (guide_.available() && params_.guide_after != 0U && !guide_.tried() && iteration_ >= params_.guide_after) {
-        guide_.begin(eval_.grid(), goal_cell_, 0);
-        phase_ = Phase::kGuide;
-        return;
-      }
-    } else if (!count_iteration || measure < stall_reference_ * (1.0F - params_.error_factor) ||
-               stall_reference_ < 0.0F) {
-      stall_reference_ = measure;
-      stall_since_ = iteration_;
-    } else if (params_.stop_on_error_factor && iteration_ - stall_since_ >= stall_window()) {
-      finish(StopReason::kConverged);
-      return;
-    }
-    if (iteration_ >= iteration_limit_) {
-      finish(StopReason::kIterationLimit);
-    } else if (refine_only()) {
-      phase_ = Phase::kRefine;  // no particle moves this iteration
-    }
-  }
-
-  // A guide route seeded the swarm and gbest is feasible (collision-free and
-  // within the flight limits): with Params::swarm_when_guided off, an
-  // iteration is the gbest refinement alone. While the lattice's route is
-  // polished (finish()), always.
-  bool refine_only() const {
-    if (polishing_ || replan_refining_) return true;
-    return !params_.swarm_when_guided && params_.refine_gbest && guide_seeded_ > 0 && best_cost().feasible();
-  }
-
-  // The swarm's search ends. With a lattice route waiting, its best path is
-  // put aside and the route is refined from the next iteration on, for up
-  // to max_iterations more (ending by the error factor as usual); then the
-  // shorter of the two is gbest. (Not after an evaluation limit: the caller
-  // asked for no more work.)
-  void finish(StopReason why) {
-    stop_reason_ = why;
-    if (replan_refining_ && !best_cost().feasible() && why != StopReason::kEvaluationLimit) {
-      widen();  // the detour did not give a flyable path
-      return;
-    }
-    if (replan_ == Replan::kKept && why != StopReason::kEvaluationLimit) stop_reason_ = StopReason::kPathStillFree;
-    if (fly_outcome_ == FlyOutcome::kAdopted && !polishing_ && why != StopReason::kEvaluationLimit &&
-        why != StopReason::kProvenNotFlyable) {
-      polishing_ = true;
-      swarm_best_ = gbest_;
-      swarm_best_cost_ = gbest_cost_;
-      Vec3 turns[static_cast<std::size_t>(MaxWaypoints)];
-      for (int i = 0; i < fly_turns_; ++i) turns[i] = fly_route_.col(i);
-      spread_along(turns, fly_turns_, gbest_);
-      ++evaluations_;
-      gbest_cost_ = eval_.evaluate(gbest_);
-      refiner_.reset();
-      const std::uint32_t limit = static_cast<std::uint32_t>(iteration_) + params_.max_iterations;
-      iteration_limit_ = static_cast<std::uint16_t>(limit > 65535U ? 65535U : limit);
-      stall_reference_ = -1.0F;
-      stall_since_ = iteration_;
-      stall_on_length_ = true;
-      stop_reason_ = StopReason::kNone;
-      cursor_ = 0;
-      phase_ = Phase::kRefine;
-      return;
-    }
-    if (polishing_ && swarm_best_cost_ < gbest_cost_) {
-      gbest_ = swarm_best_;
-      gbest_cost_ = swarm_best_cost_;
-    }
-    phase_ = Phase::kDone;
-  }
-
-  // The detour's wave ended: splice its route between the last free point
-  // before the cut and the rejoining point, then refine around it.
-  void finish_detour() {
-    // The arrays of the splice are off the stack before a full plan starts.
-    const Splice r = splice_detour();
-    if (r == Splice::kUnreachable) {
-      finish(StopReason::kProvenUnreachable);  // the goal's side of the cut does not reach the vehicle's
-    } else if (r == Splice::kWiden) {
-      widen();
-    } else {
-      refine_detour();
-    }
-  }
+  // The replan (planner_replan.hpp).
+  bool replan_ahead(const Grid& grid, const Cell& from, std::uint32_t seed);
+  void evaluate_ahead(const Vec3* path, int count);
+  Status refuse(Status why);
+  void finish_detour();
   enum class Splice : std::uint8_t { kSpliced, kUnreachable, kWiden };
-  Splice splice_detour() {
-    const Cell before = detour_before_;
-    const Cell after = detour_after_;
-    Vec3 turns[static_cast<std::size_t>(MaxWaypoints)];
-    const int m = guide_.take_route(before, after, turns);
-    if (m < 0) return Splice::kUnreachable;
-    if (guide_.over_capacity()) return Splice::kWiden;
-    // Start, the kept points before the cut, the detour from the cell
-    // before it to the cell after it, the kept points after it, the goal.
-    Vec3 path[2U * static_cast<std::size_t>(MaxWaypoints) + 4U];
-    int n = 0;
-    const auto put = [&](const Vec3& p) {
-      if (n == 0 || !(path[n - 1] == p)) path[n++] = p;
-    };
-    put(eval_.start());
-    for (int i = 1; i <= detour_from_; ++i) put(ahead_point(i));
-    put(cell_centre(before));
-    for (int i = 0; i < m; ++i) put(turns[i]);
-    put(cell_centre(after));
-    for (int i = detour_to_; i < ahead_count_; ++i) put(ahead_point(i));
-    // Over the capacity: drop the points the path can do without (from the
-    // last kept point the segment past them is free), first to last.
-    if (n - 2 > MaxWaypoints) {
-      int kept = 1;
-      for (int i = 1; i + 1 < n; ++i) {
-        if (n - 1 - i + kept - 1 > MaxWaypoints && segment_free(eval_.grid(), path[kept - 1], path[i + 1])) continue;
-        path[kept++] = path[i];
-      }
-      path[kept++] = path[n - 1];
-      n = kept;
-      if (n - 2 > MaxWaypoints) return Splice::kWiden;
-    }
-    if (n - 2 > waypoints()) eval_.set_waypoints(n - 2);
-    spread_along(path + 1, n - 2, gbest_);
-    return Splice::kSpliced;
-  }
-  // The spliced path evaluated, then refined around the detour.
-  void refine_detour() {
-    const Cell before = detour_before_;
-    const Cell after = detour_after_;
-    ++evaluations_;
-    gbest_cost_ = eval_.evaluate(gbest_);
-    begin_refining();
-    // Only the detour and kDetourMargin waypoints on either side are refined (the
-    // kept parts were refined by the last search): from the cell before the
-    // cut to the cell after it, where they are still waypoints.
-    int lo = 0, hi = waypoints() - 1;
-    const Vec3 from_centre = cell_centre(before), to_centre = cell_centre(after);
-    for (int j = 0; j < waypoints(); ++j)
-      if (Vec3(gbest_.col(j)) == from_centre) {
-        lo = j;
-        break;
-      }
-    for (int j = waypoints() - 1; j >= 0; --j)
-      if (Vec3(gbest_.col(j)) == to_centre) {
-        hi = j;
-        break;
-      }
-    refine_first_ = lo > kDetourMargin ? lo - kDetourMargin : 0;
-    refine_end_ = hi + 1 + kDetourMargin < waypoints() ? hi + 1 + kDetourMargin : waypoints();
-    if (refine_first_ >= refine_end_) refine_first_ = 0;
-    cursor_ = refine_first_;
-  }
-  void begin_refining() {
-    replan_refining_ = true;
-    refine_first_ = 0;
-    refine_end_ = waypoints();
-    refiner_.reset();
-    stall_reference_ = -1.0F;
-    stall_since_ = iteration_;
-    stall_on_length_ = true;
-    cursor_ = 0;
-    phase_ = Phase::kRefine;
-  }
+  Splice splice_detour();
+  void refine_detour();
+  void begin_refining();
   // The error factor's window: a replan's refinement starts from a path
   // refined once already, so it stops after kReplanStall iterations without
   // progress (or the params' window, when shorter).
   static constexpr std::uint16_t kReplanStall = 5;
   static constexpr int kDetourMargin = 2;  // waypoints refined on either side of a detour
-  std::uint16_t stall_window() const {
-    return replan_refining_ && params_.stall_iterations > kReplanStall ? kReplanStall : params_.stall_iterations;
-  }
-  // The waypoints one refinement iteration visits: all, or a replan's detour.
-  int refine_begin() const { return replan_refining_ ? refine_first_ : 0; }
-  int refine_stop() const { return replan_refining_ ? refine_end_ : waypoints(); }
-
-  // Point i of the path ahead: the start, fly_route_'s, the goal.
-  Vec3 ahead_point(int i) const {
-    if (i <= 0) return eval_.start();
-    if (i >= ahead_count_ - 1) return eval_.goal();
-    return fly_route_.col(i - 1);
-  }
-
-  // The replan widens to a full plan from the vehicle's cell (the work so
-  // far stays counted).
-  void widen() {
-    const std::uint32_t spent = evaluations_;
-    const Params last = params_;  // a copy: start() assigns params_
-    const Cell from = start_cell_;
-    if (start(eval_.grid(), from, goal_cell_, last, seed_, guide_.scratch(), fly_lent_) != Status::kOk)
-      return;  // cannot happen: the replan validated the same cells and params
-    evaluations_ = spent;
-    replan_ = Replan::kWidened;
-  }
-
-  // Before the swarm, with flight limits and a store: the lattice search.
-  void begin_flyable() {
-    if (fly_store_ == nullptr || fly_outcome_ != FlyOutcome::kNotRun) return;
-    fly_.begin(eval_.grid(), start_cell_, goal_cell_, eval_.limits(), *fly_store_);
-    fly_outcome_ = FlyOutcome::kUndecided;
-    phase_ = Phase::kFlyable;
-  }
-
-  // The lattice search ended. Proven: the search ends kNotFlyable. A route
-  // that fits MaxWaypoints waits for the end of the swarm (finish()); every
-  // particle gets the room it needs. Otherwise the swarm runs as it would
-  // without the lattice (kFlyableUndecided or kRouteOverCapacity if it finds
-  // no flyable path).
-  void finish_flyable() {
-    phase_ = Phase::kInit;
-    cursor_ = 0;
-    if (fly_.exhausted()) {
-      if (fly_.decides()) {
-        fly_outcome_ = FlyOutcome::kProvenNone;
-        finish(StopReason::kProvenNotFlyable);
-      }
-      return;
-    }
-    if (!fly_.found()) return;  // over its store's capacity: undecided
-    fly_turns_ = fly_.route(MaxWaypoints, [this](int k, const Vec3& p) { fly_route_.col(k) = p; });
-    if (fly_turns_ > MaxWaypoints) {
-      fly_outcome_ = FlyOutcome::kOverWaypoints;
-      return;
-    }
-    fly_outcome_ = FlyOutcome::kAdopted;
-    if (fly_turns_ > waypoints()) eval_.set_waypoints(fly_turns_);
-  }
-
-  // --- helpers ------------------------------------------------------------
-
-  // Insertion sort of the waypoints by their projection on S->D, so a random
-  // particle starts as a path that goes forward rather than a zig-zag.
-  void sort_along_route(Waypoints& x) const {
-    const Vec3 dir = eval_.goal() - eval_.start();
-    const int n = waypoints();
-    for (int i = 1; i < n; ++i) {
-      const Vec3 key = x.col(i);
-      const float kp = along(key, dir);
-      int j = i - 1;
-      while (j >= 0 && along(x.col(j), dir) > kp) {
-        x.col(j + 1) = x.col(j);
-        --j;
-      }
-      x.col(j + 1) = key;
-    }
-  }
-  float along(const Vec3& p, const Vec3& dir) const {
-    const Vec3 r = p - eval_.start();
-    return r.x() * dir.x() + r.y() * dir.y() + r.z() * dir.z();
-  }
-
-  // Clamp into the grid, round onto the lattice, repair waypoints in obstacles.
-  void settle(Waypoints& x) const {
-    for (int i = 0; i < waypoints(); ++i) {
-      Vec3 p = x.col(i);
-      eval_.clamp_to_grid(p);
-      Evaluator::snap(p);
-      if (params_.repair_radius > 0U && !point_free(eval_.grid(), p)) repair(p);
-      x.col(i) = p;
-    }
-  }
-
-  // The paper's repair: a waypoint inside an obstacle is relocated outside it,
-  // to the centre of the nearest free cell within repair_radius (Chebyshev
-  // shells, nearest by Euclidean distance within the first shell that has one).
-  void repair(Vec3& p) const {
-    const Cell c = cell_at(p);
-    const int radius = params_.repair_radius;
-    for (int r = 1; r <= radius; ++r) {
-      bool found = false;
-      float best_d2 = 0.0F;
-      Cell best{0, 0, 0};
-      for (int dz = -r; dz <= r; ++dz)
-        for (int dy = -r; dy <= r; ++dy)
-          // Inside the shell's y/z faces every x is on the shell; elsewhere only x = -r and x = r.
-          for (int dx = -r; dx <= r; dx += (dy == -r || dy == r || dz == -r || dz == r) ? 1 : 2 * r) {
-            const Cell q{c.x + dx, c.y + dy, c.z + dz};
-            if (eval_.grid().blocked(q)) continue;
-            const float ex = static_cast<float>(q.x) - p.x();
-            const float ey = static_cast<float>(q.y) - p.y();
-            const float ez = static_cast<float>(q.z) - p.z();
-            const float d2 = ex * ex + ey * ey + ez * ez;
-            if (!found || d2 < best_d2) {
-              found = true;
-              best_d2 = d2;
-              best = q;
-            }
-          }
-      if (found) {
-        p = cell_centre(best);
-        return;
-      }
-    }
-    // Nothing free nearby: leave it; the cost counts the collision.
-  }
-
-  void offer_gbest(const Waypoints& x, const PathCost& c) {
-    if (!has_gbest() || c < gbest_cost_) {
-      gbest_ = x;
-      gbest_cost_ = c;
-      have_gbest_ = true;
-    }
-  }
+  std::uint16_t stall_window() const;
+  int refine_begin() const;
+  int refine_stop() const;
+  Vec3 ahead_point(int i) const;
+  void widen();
 
   GuideSeeder<Grid, MaxWaypoints> guide_{};
   FlyableSearch<Grid> fly_{};
@@ -964,3 +446,9 @@ class Planner {
 };
 
 }  // namespace mpso
+
+// The members defined out of the class, one part of the planner each.
+#include "mpso/planner_swarm.hpp"
+#include "mpso/planner_routes.hpp"
+#include "mpso/planner_replan.hpp"
+

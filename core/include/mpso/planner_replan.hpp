@@ -1,0 +1,244 @@
+// mpso::Planner, the replan (replan_start(), replan() and what they use):
+// the path ahead of the vehicle kept, repaired with a detour, or widened to
+// a full plan; the refinement of a replan's path. The contract is at the
+// declarations in planner.hpp, which includes this file at its end (include
+// planner.hpp, not this file); the geometry is replan_path.hpp's.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "mpso/cell.hpp"
+#include "mpso/lattice.hpp"
+#include "mpso/params.hpp"
+#include "mpso/replan_path.hpp"
+#include "mpso/segment.hpp"
+#include "mpso/status.hpp"
+#include "mpso/vec3.hpp"
+
+namespace mpso {
+
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline Status Planner<Grid, MaxParticles, MaxWaypoints>::replan_start(const Grid& grid, const Cell& from,
+                                                                      std::uint32_t seed) {
+  if (phase_ == Phase::kIdle || !have_gbest_) return refuse(Status::kNoEarlierSearch);
+  const Status valid = validate(grid, from, goal_cell_, params_);
+  if (valid != Status::kOk) return refuse(valid);
+  // A full plan only after the path's arrays are off the stack (the
+  // static stack bound sums the deepest chain).
+  if (!replan_ahead(grid, from, seed)) widen();
+  return Status::kOk;
+}
+
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline Status Planner<Grid, MaxParticles, MaxWaypoints>::replan(const Grid& grid, const Cell& from,
+                                                                std::uint32_t seed) {
+  const Status s = replan_start(grid, from, seed);
+  return s == Status::kOk ? step_to_end() : s;
+}
+
+// The replan's first part (`from` and the goal validated): the path ahead
+// kept, or a detour begun; false when it must widen to a full plan.
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline bool Planner<Grid, MaxParticles, MaxWaypoints>::replan_ahead(const Grid& grid, const Cell& from,
+                                                                    std::uint32_t seed) {
+  // The last path, then the part of it still ahead of the vehicle.
+  Vec3 points[static_cast<std::size_t>(MaxWaypoints) + 2U];
+  int count = 0;
+  points[count++] = eval_.start();
+  for (int i = 0; i < waypoints(); ++i) points[count++] = gbest_.col(i);
+  points[count++] = eval_.goal();
+  const Vec3 here = cell_centre(from);
+  const int seg = nearest_segment(points, count, here);
+  // From the vehicle's cell centre straight to the next waypoint, then on;
+  // if that is not free, back onto the path first (the point of it nearest
+  // the centre, on the waypoint lattice).
+  Vec3 onto = nearest_on_segment(here, points[seg], points[seg + 1]);
+  Evaluator::snap(onto);
+  Vec3 path[static_cast<std::size_t>(MaxWaypoints) + 2U];
+  int ahead = 0;
+  path[ahead++] = here;
+  for (int i = seg + 1; i < count; ++i)
+    if (ahead > 1 || !(points[i] == here)) path[ahead++] = points[i];
+  if (ahead < 2) path[ahead++] = eval_.goal();  // `from` is where the last path ended
+  const Params last = params_;  // a copy: setup() assigns params_
+  (void)setup(grid, from, goal_cell_, last, seed, guide_.scratch(), fly_lent_);  // validated above
+  seed_ = seed;
+  replan_ = Replan::kKept;
+  evaluate_ahead(path, ahead);
+  if (!gbest_cost_.feasible() && !(onto == here) && !(onto == path[1]) && ahead - 1 <= MaxWaypoints) {
+    for (int i = ahead; i > 1; --i) path[i] = path[i - 1];
+    path[1] = onto;
+    evaluate_ahead(path, ++ahead);
+  }
+  if (gbest_cost_.feasible()) {
+    begin_refining();
+    return true;
+  }
+  const int cut = blocked_segment(grid, path, ahead);
+  if (cut < 0 || !guide_.available()) return false;  // free but over the flight limits, or no scratch for a detour
+  replan_ = Replan::kRepaired;
+  detour_from_ = cut;
+  detour_to_ = rejoin(grid, path, ahead, cut);
+  for (int i = 1; i + 1 < ahead; ++i) fly_route_.col(i - 1) = path[i];  // free until a widened search's lattice
+  ahead_count_ = ahead;
+  detour_before_ = cell_at(path[cut]);
+  detour_after_ = cell_at(first_free_after(grid, path[detour_to_ - 1], path[detour_to_]));
+  guide_.begin(eval_.grid(), detour_after_, 0);
+  phase_ = Phase::kDetour;
+  return true;
+}
+
+// gbest becomes path[0..count) (its first point the search's start),
+// evaluated.
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline void Planner<Grid, MaxParticles, MaxWaypoints>::evaluate_ahead(const Vec3* path, int count) {
+  if (count - 2 > waypoints()) eval_.set_waypoints(count - 2);
+  spread_along(path + 1, count - 2, gbest_);
+  ++evaluations_;
+  gbest_cost_ = eval_.evaluate(gbest_);
+  have_gbest_ = true;
+}
+
+// A refused replan: like a refused start, no path behind.
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline Status Planner<Grid, MaxParticles, MaxWaypoints>::refuse(Status why) {
+  phase_ = Phase::kIdle;
+  have_gbest_ = false;
+  replan_ = Replan::kNone;
+  return why;
+}
+
+// The detour's wave ended: splice its route between the last free point
+// before the cut and the rejoining point, then refine around it.
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline void Planner<Grid, MaxParticles, MaxWaypoints>::finish_detour() {
+  // The arrays of the splice are off the stack before a full plan starts.
+  const Splice r = splice_detour();
+  if (r == Splice::kUnreachable) {
+    finish(StopReason::kProvenUnreachable);  // the goal's side of the cut does not reach the vehicle's
+  } else if (r == Splice::kWiden) {
+    widen();
+  } else {
+    refine_detour();
+  }
+}
+
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline auto Planner<Grid, MaxParticles, MaxWaypoints>::splice_detour() -> Splice {
+  const Cell before = detour_before_;
+  const Cell after = detour_after_;
+  Vec3 turns[static_cast<std::size_t>(MaxWaypoints)];
+  const int m = guide_.take_route(before, after, turns);
+  if (m < 0) return Splice::kUnreachable;
+  if (guide_.over_capacity()) return Splice::kWiden;
+  // Start, the kept points before the cut, the detour from the cell
+  // before it to the cell after it, the kept points after it, the goal.
+  Vec3 path[2U * static_cast<std::size_t>(MaxWaypoints) + 4U];
+  int n = 0;
+  const auto put = [&](const Vec3& p) {
+    if (n == 0 || !(path[n - 1] == p)) path[n++] = p;
+  };
+  put(eval_.start());
+  for (int i = 1; i <= detour_from_; ++i) put(ahead_point(i));
+  put(cell_centre(before));
+  for (int i = 0; i < m; ++i) put(turns[i]);
+  put(cell_centre(after));
+  for (int i = detour_to_; i < ahead_count_; ++i) put(ahead_point(i));
+  // Over the capacity: drop the points the path can do without (from the
+  // last kept point the segment past them is free), first to last.
+  if (n - 2 > MaxWaypoints) {
+    int kept = 1;
+    for (int i = 1; i + 1 < n; ++i) {
+      if (n - 1 - i + kept - 1 > MaxWaypoints && segment_free(eval_.grid(), path[kept - 1], path[i + 1])) continue;
+      path[kept++] = path[i];
+    }
+    path[kept++] = path[n - 1];
+    n = kept;
+    if (n - 2 > MaxWaypoints) return Splice::kWiden;
+  }
+  if (n - 2 > waypoints()) eval_.set_waypoints(n - 2);
+  spread_along(path + 1, n - 2, gbest_);
+  return Splice::kSpliced;
+}
+
+// The spliced path evaluated, then refined around the detour.
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline void Planner<Grid, MaxParticles, MaxWaypoints>::refine_detour() {
+  const Cell before = detour_before_;
+  const Cell after = detour_after_;
+  ++evaluations_;
+  gbest_cost_ = eval_.evaluate(gbest_);
+  begin_refining();
+  // Only the detour and kDetourMargin waypoints on either side are refined (the
+  // kept parts were refined by the last search): from the cell before the
+  // cut to the cell after it, where they are still waypoints.
+  int lo = 0, hi = waypoints() - 1;
+  const Vec3 from_centre = cell_centre(before), to_centre = cell_centre(after);
+  for (int j = 0; j < waypoints(); ++j)
+    if (Vec3(gbest_.col(j)) == from_centre) {
+      lo = j;
+      break;
+    }
+  for (int j = waypoints() - 1; j >= 0; --j)
+    if (Vec3(gbest_.col(j)) == to_centre) {
+      hi = j;
+      break;
+    }
+  refine_first_ = lo > kDetourMargin ? lo - kDetourMargin : 0;
+  refine_end_ = hi + 1 + kDetourMargin < waypoints() ? hi + 1 + kDetourMargin : waypoints();
+  if (refine_first_ >= refine_end_) refine_first_ = 0;
+  cursor_ = refine_first_;
+}
+
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline void Planner<Grid, MaxParticles, MaxWaypoints>::begin_refining() {
+  replan_refining_ = true;
+  refine_first_ = 0;
+  refine_end_ = waypoints();
+  refiner_.reset();
+  stall_reference_ = -1.0F;
+  stall_since_ = iteration_;
+  stall_on_length_ = true;
+  cursor_ = 0;
+  phase_ = Phase::kRefine;
+}
+
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline std::uint16_t Planner<Grid, MaxParticles, MaxWaypoints>::stall_window() const {
+  return replan_refining_ && params_.stall_iterations > kReplanStall ? kReplanStall : params_.stall_iterations;
+}
+
+// The waypoints one refinement iteration visits: all, or a replan's detour.
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline int Planner<Grid, MaxParticles, MaxWaypoints>::refine_begin() const {
+  return replan_refining_ ? refine_first_ : 0;
+}
+
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline int Planner<Grid, MaxParticles, MaxWaypoints>::refine_stop() const {
+  return replan_refining_ ? refine_end_ : waypoints();
+}
+
+// Point i of the path ahead: the start, fly_route_'s, the goal.
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline Vec3 Planner<Grid, MaxParticles, MaxWaypoints>::ahead_point(int i) const {
+  if (i <= 0) return eval_.start();
+  if (i >= ahead_count_ - 1) return eval_.goal();
+  return fly_route_.col(i - 1);
+}
+
+// The replan widens to a full plan from the vehicle's cell (the work so
+// far stays counted).
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline void Planner<Grid, MaxParticles, MaxWaypoints>::widen() {
+  const std::uint32_t spent = evaluations_;
+  const Params last = params_;  // a copy: start() assigns params_
+  const Cell from = start_cell_;
+  if (start(eval_.grid(), from, goal_cell_, last, seed_, guide_.scratch(), fly_lent_) != Status::kOk)
+    return;  // cannot happen: the replan validated the same cells and params
+  evaluations_ = spent;
+  replan_ = Replan::kWidened;
+}
+
+}  // namespace mpso
