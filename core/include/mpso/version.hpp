@@ -12,17 +12,17 @@
 /* Macros, not constexpr: C includes this file and #if reads the numbers. */
 /* NOLINTBEGIN(cppcoreguidelines-macro-usage) */
 #define MPSO_VERSION_MAJOR 0
-#define MPSO_VERSION_MINOR 2
+#define MPSO_VERSION_MINOR 3
 #define MPSO_VERSION_PATCH 0
 
 #define MPSO_VERSION_STRINGIFY_(x) #x
 #define MPSO_VERSION_STRINGIFY(x) MPSO_VERSION_STRINGIFY_(x)
-/* "0.2.0": a string literal made from the three numbers above. */
+/* "0.3.0": a string literal made from the three numbers above. */
 #define MPSO_VERSION_STRING                                                                             \
   MPSO_VERSION_STRINGIFY(MPSO_VERSION_MAJOR) "." MPSO_VERSION_STRINGIFY(MPSO_VERSION_MINOR) "." \
       MPSO_VERSION_STRINGIFY(MPSO_VERSION_PATCH)
 /* One number that orders versions, usable in #if: major * 1000000 + minor * 1000 + patch
- * (0.2.0 is 2000, 1.4.12 would be 1004012). */
+ * (0.3.0 is 3000, 1.4.12 would be 1004012). */
 #define MPSO_VERSION_NUMBER (MPSO_VERSION_MAJOR * 1000000UL + MPSO_VERSION_MINOR * 1000UL + MPSO_VERSION_PATCH)
 
 /* NOLINTEND(cppcoreguidelines-macro-usage) */

@@ -210,7 +210,7 @@ mpso_status mpso_replan(mpso_instance* inst, mpso_cell from, uint32_t seed, mpso
 int mpso_best_point_count(const mpso_instance* inst);
 mpso_status mpso_best_point(const mpso_instance* inst, int index, mpso_point* out);
 
-/* The version the library was built as: MPSO_VERSION_STRING ("0.2.0") and
+/* The version the library was built as: MPSO_VERSION_STRING ("0.3.0") and
  * MPSO_VERSION_NUMBER (major * 1000000 + minor * 1000 + patch) of its
  * mpso/version.hpp. Compare them with the macros to catch a header that does
  * not belong to the linked library. */
