@@ -1,6 +1,7 @@
 // Replanning after the map changed (Planner::replan_start): the path ahead
-// kept when the change misses it, a detour when a box cuts it, a full plan
-// when a detour cannot do, a proof when the goal is sealed off, the same
+// kept when the change misses it, a detour when a box cuts it, the route
+// the last wave gives from the vehicle when it is shorter, a full plan
+// when neither can do, a proof when the goal is sealed off, the same
 // bits stepped and in one call, and every refusal with no path behind.
 // Every answer's path is checked independently (planner_path_check.hpp).
 #include <doctest/doctest.h>
@@ -164,6 +165,80 @@ TEST_CASE("replan after the map changed") {
     CHECK(g_planner.replan(g_grid, from, 2U) == mpso::Status::kUnreachable);
     CHECK(g_planner.progress().stop_reason == mpso::StopReason::kProvenUnreachable);
     CHECK(mpso::check_reachable(g_grid, from, kGoal, mpso_test::g_suite_reach) == mpso::Status::kUnreachable);
+  }
+
+  SUBCASE("a held wave traced from another cell gives the route a new wave gives there; on a changed map a free one or none") {
+    using Seeder = mpso::GuideSeeder<Grid, Planner::kMaxWaypoints>;
+    load_world();
+    const mpso::Cell c{8, 8, 12};  // nearer the goal than the start: the wave to the start labelled it
+    REQUIRE_FALSE(g_grid.blocked(c));
+    mpso::Vec3 fresh[Planner::kMaxWaypoints];
+    Seeder seeder;
+    seeder.reset(&g_guide);
+    seeder.begin(g_grid, kGoal, 1);
+    const int fresh_n = seeder.take_route(c, kGoal, fresh);
+    REQUIRE(fresh_n >= 0);
+    seeder.begin(g_grid, kGoal, 1);
+    mpso::Vec3 route[Planner::kMaxWaypoints];
+    REQUIRE(seeder.take_route(kStart, kGoal, route) >= 0);
+    CHECK(seeder.holds_wave_to(g_grid, kGoal));
+    CHECK_FALSE(seeder.holds_wave_to(g_grid, mpso::Cell{14, 13, 11}));
+    seeder.begin_retrace(g_grid, c);
+    mpso::Vec3 traced[Planner::kMaxWaypoints];
+    REQUIRE(seeder.take_retrace(c, traced) == fresh_n);
+    for (int k = 0; k < fresh_n; ++k) CHECK(traced[k] == fresh[k]);
+    // A box across that route: traced on the edited grid, the labels give a
+    // collision-free route or none, never one through the box.
+    const mpso::Vec3 mid = fresh_n > 0 ? fresh[fresh_n / 2] : mpso::Vec3(0.5F * (mpso::cell_centre(c) + mpso::cell_centre(kGoal)));
+    g_grid.fill_box(box_around(mpso::cell_at(mid), 1));
+    REQUIRE_FALSE(g_grid.blocked(c));
+    CHECK(seeder.holds_wave_to(g_grid, kGoal));
+    seeder.begin_retrace(g_grid, c);
+    const int m = seeder.take_retrace(c, traced);
+    CHECK(m <= Planner::kMaxWaypoints);
+    mpso::Vec3 last = mpso::cell_centre(c);
+    for (int k = 0; k < m; ++k) {
+      CHECK(mpso::segment_free(g_grid, last, traced[k]));
+      last = traced[k];
+    }
+    if (m >= 0) CHECK(mpso::segment_free(g_grid, last, mpso::cell_centre(kGoal)));
+  }
+
+  SUBCASE("a vehicle blown off its path: the held wave's route from there competes with the way back, rerouted where shorter") {
+    const mpso::Params params = mpso::tuned_preset();
+    int rerouted = 0;
+    for (int f = 0; f < 8; ++f) {  // 3 cells off, towards each corner
+      const mpso::Cell on = plan_and_fly(params);
+      const mpso::Cell from{on.x + (f & 1 ? 3 : -3), on.y + (f & 2 ? 3 : -3), on.z + (f & 4 ? 3 : -3)};
+      if (!g_grid.contains(from) || g_grid.blocked(from)) continue;
+      CAPTURE(f);
+      REQUIRE(g_planner.replan(g_grid, from, 2U) == mpso::Status::kOk);
+      if (g_planner.replan_kind() == Planner::Replan::kRerouted) ++rerouted;
+      CHECK(g_planner.replan_kind() != Planner::Replan::kWidened);
+      const mpso_test::Checked c = mpso_test::check_planner_path(g_grid, g_planner, from, kGoal);
+      CAPTURE(c.why);
+      CHECK(c.valid);
+      const float replanned = g_planner.best_cost().length;
+      REQUIRE(g_planner.plan(g_grid, from, kGoal, params, 2U, &g_guide) == mpso::Status::kOk);  // cold, the same cell
+      CHECK(replanned <= 1.05F * g_planner.best_cost().length);
+    }
+    CHECK(rerouted >= 1);
+  }
+
+  SUBCASE("a scratch another wave used since is not retraced") {
+    const mpso::Params params = mpso::tuned_preset();
+    const mpso::Cell from = plan_and_fly(params);
+    mpso::GuideSeeder<Grid, Planner::kMaxWaypoints> other;
+    other.reset(&g_guide);
+    other.begin(g_grid, mpso::Cell{1, 14, 14}, 0);  // a wave to another goal overwrites the labels
+    mpso::Vec3 route[Planner::kMaxWaypoints];
+    REQUIRE(other.take_route(kStart, mpso::Cell{1, 14, 14}, route) >= 0);
+    g_grid.fill_box(box_around(mpso::cell_at(point_at(g_planner, 0.55F)), 2));
+    REQUIRE(g_planner.replan(g_grid, from, 2U) == mpso::Status::kOk);
+    CHECK(g_planner.replan_kind() == Planner::Replan::kRepaired);
+    const mpso_test::Checked c = mpso_test::check_planner_path(g_grid, g_planner, from, kGoal);
+    CAPTURE(c.why);
+    CHECK(c.valid);
   }
 
   SUBCASE("refusals have their own status and leave no path") {

@@ -397,11 +397,12 @@ static void test_replan(void) {
   CHECK(mpso_grid_fill_box(p, &wall, 1) == MPSO_OK);
   CHECK(mpso_grid_fill_box(p, &window, 0) == MPSO_OK);
   CHECK(mpso_plan(p, s, g, &params, 1, &pr) == MPSO_OK);
-  /* B: a box far from the path keeps the path ahead. */
+  /* B: a box far from the path: the path ahead kept (path_still_free), or
+     the route the last wave gives from the vehicle, refined, when shorter. */
   const mpso_box far_box = {{20, 20, 20}, {22, 22, 22}};
   CHECK(mpso_grid_fill_box(p, &far_box, 1) == MPSO_OK);
   CHECK(mpso_replan(p, from, 2, &pr) == MPSO_OK);
-  CHECK(pr.stop_reason == MPSO_STOP_PATH_STILL_FREE);
+  CHECK(pr.stop_reason == MPSO_STOP_PATH_STILL_FREE || pr.stop_reason == MPSO_STOP_CONVERGED);
   CHECK(path_starts_free(p, from));
   /* A: a box across the path before the goal: a detour, stepped. */
   const mpso_box cut = {{16, 9, 0}, {18, 15, 6}};

@@ -437,7 +437,7 @@ cli_test(result_echoes_the_run --expect 3
 # with one line; a vehicle buried by its event's box gets start_blocked (exit 3).
 set(EVENTS ${CMAKE_CURRENT_SOURCE_DIR}/events)
 add_test(NAME frontend_replan_events
-  COMMAND bash -c "\"$0\" \"$1\" --events \"$2\" --json > \"$3\" && \"$4\" \"$1\" \"$3\" --events \"$2\" && grep -q '\"kind\": \"repaired\"' \"$3\" && grep -q '\"kind\": \"kept\"' \"$3\""
+  COMMAND bash -c "\"$0\" \"$1\" --events \"$2\" --json > \"$3\" && \"$4\" \"$1\" \"$3\" --events \"$2\" && grep -Eq '\"kind\": \"(repaired|rerouted)\"' \"$3\" && grep -q '\"kind\": \"kept\"' \"$3\""
           ${PLAN} ${SCEN}/paper-env2.json ${EVENTS}/paper-env2.json ${WORK}/replan-events.json ${CHECK})
 cli_test(replan_events_svg --expect 0 -- ${PLAN} ${SCEN}/paper-env2.json --events ${EVENTS}/paper-env2.json
          --svg ${WORK}/replan-events.svg)

@@ -207,6 +207,14 @@ class GuideWave {
   }
 
   bool reached_start() const { return reached_start_; }
+  // The labels were grown from `goal` in `scratch` over `grid`'s extent, and
+  // reached their start: they still lead to the goal from the cells they
+  // labelled, on the grid as it is now (the trace reads its occupancy).
+  bool holds(const Grid& grid, const Cell& goal, const GuideScratch<Grid>& scratch) const {
+    return reached_start_ && s_ == &scratch && extent_ == grid.extent() && label_at(goal) == 1;
+  }
+  // Traces on `grid` from now on (the same extent, edited since the wave).
+  void rebind(const Grid& grid) { grid_ = &grid; }
   // Layers grown so far: once the start is reached, its distance from the
   // goal in moves of the wave's kind.
   std::uint32_t layers() const { return layer_; }
@@ -267,6 +275,11 @@ class GuideWave {
     if (t.done) return false;
     if (walking(t)) {
       const Cell next = downhill(t.here, t.goal);
+      if (next == t.here) {
+        t.steps = layer_ + 1;  // stuck (a retrace over labels the grid has changed under): no route
+        end_walk(t, capacity);
+        return false;
+      }
       if (segment_free(*grid_, centre(t.anchor), centre(next))) {
         t.visible = next;
       } else {
@@ -528,6 +541,7 @@ class GuideWave {
     return best;  // c itself only off the wave; the caller's step bound ends the loop
   }
 
+  int label_at(const Cell& c) const { return label(Plane::bit_index(c.x, c.y, c.z)); }
   int label(std::size_t i) const { return (s_->low.get(i) ? 1 : 0) | (s_->high.get(i) ? 2 : 0); }
   void set_label(std::size_t i, int v) {
     if ((v & 1) != 0) s_->low.set(i);

@@ -84,6 +84,33 @@ class GuideSeeder {
     return stored;
   }
 
+  // A replan's route from the vehicle without a new wave: the last wave
+  // still in the scratch, grown from `goal` (a detour's wave from another
+  // cell does not count) over this extent. Its labels are distances on the
+  // grid as it was; traced on the grid as it is now, they give a route where
+  // the change left a descending chain free, and none where it did not.
+  bool holds_wave_to(const Grid& grid, const Cell& goal) const {
+    return scratch_ != nullptr && goal_ == goal && wave_.holds(grid, goal, *scratch_);
+  }
+  // Starts that trace from `start` (holds_wave_to()): grow() steps it; then
+  // take_retrace().
+  void begin_retrace(const Grid& grid, const Cell& start) {
+    wave_.rebind(grid);
+    wave_.begin_trace(trace_, start, goal_);
+    tracing_ = true;
+  }
+  // After grow() returned false: the retraced route's turning points (all of
+  // them: start, out[0..count), goal is collision-free), or -1 when the trace
+  // found no route or its turns do not fit MaxWaypoints. Changes nothing the
+  // final status reads.
+  int take_retrace(const Cell& start, Vec3* out) {
+    while (grow(start)) {
+    }
+    if (trace_.total < 0 || trace_.total > MaxWaypoints) return -1;
+    for (int k = 0; k < trace_.points; ++k) out[k] = route_.col(k);
+    return trace_.points;
+  }
+
   bool proven_unreachable() const { return unreachable_; }
   // Most turning points of any route taken so far.
   int needed_waypoints() const { return needed_; }

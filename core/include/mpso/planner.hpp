@@ -112,17 +112,23 @@ class Planner {
   // store; then step() as after start(). Cheapest first:
   //  - the last path ahead of `from` (from `from` to the next waypoint of
   //    the segment nearest it, then on) is still free and within the limits:
-  //    it is kept, only refined (stop reason kPathStillFree; evaluations of
-  //    that path only, whatever the grid's size);
+  //    it is kept, only refined (stop reason kPathStillFree);
   //  - an obstacle cuts it: a detour from the last free point before the cut
   //    to the first point after it from which the path is free to the goal
-  //    (a face-move guide wave from just past the obstacle on the way into
-  //    that point, which grows only as far as the point before the cut),
-  //    spliced in and refined around the detour (kDetourMargin waypoints on
-  //    either side, the error factor over kReplanStall iterations);
-  //  - that finds no flyable path (no scratch, the detour needs more than
-  //    MaxWaypoints, the refinement ends infeasible, flight limits broken):
-  //    a full plan from `from`, as start() would (replan_kind() kWidened).
+  //    (a 26-neighbour guide wave from just past the obstacle on the way
+  //    into that point, which grows only as far as the point before the
+  //    cut), spliced in and refined (the error factor over kReplanStall
+  //    iterations);
+  //  - when the last search's guide wave is still in the scratch (grown
+  //    from this goal over this extent; MaxParticles >= 2), the route its
+  //    labels give on the grid as it is now, from `from` (and, past a cut,
+  //    from the rejoining point), is traced too, as a cold plan would trace
+  //    one from a new wave: when free and within the limits it is refined as
+  //    a second candidate and the shorter path is kept (replan_kind()
+  //    kRerouted when it wins);
+  //  - none of these gives a flyable path (no scratch, the detour needs more
+  //    than MaxWaypoints, the refinement ends infeasible, flight limits
+  //    broken): a full plan from `from`, as start() would (kWidened).
   // A wave that cannot reach the point before the cut proves the goal
   // unreachable. Refused: kNoEarlierSearch (no search since the planner
   // was built, or the last start or replan was refused), or what start()
@@ -134,8 +140,9 @@ class Planner {
   Status replan(const Grid& grid, const Cell& from, std::uint32_t seed);
 
   // How the last search began: a plan (kNone), or a replan that kept the
-  // path ahead, repaired it with a detour, or widened to a full plan.
-  enum class Replan : std::uint8_t { kNone, kKept, kRepaired, kWidened };
+  // path ahead, repaired it with a detour, widened to a full plan, or took
+  // the route the last search's guide wave gives from the vehicle.
+  enum class Replan : std::uint8_t { kNone, kKept, kRepaired, kWidened, kRerouted };
   Replan replan_kind() const { return replan_; }
 
  private:
@@ -153,6 +160,8 @@ class Planner {
     fly_lent_ = nullptr;
     fly_outcome_ = FlyOutcome::kNotRun;
     replan_refining_ = false;
+    have_retraced_ = false;
+    have_other_ = false;
     eval_.set_waypoints(0);
     const Status s = validate(grid, start_cell, goal_cell, params);
     if (s != Status::kOk) return s;
@@ -239,6 +248,12 @@ class Planner {
         case Phase::kDetour:
           if (!guide_.grow(detour_before_)) finish_detour();
           break;
+        case Phase::kRetrace:
+          if (!guide_.grow(start_cell_)) finish_retrace();
+          break;
+        case Phase::kRetraceTail:
+          if (!guide_.grow(detour_after_)) finish_tail();
+          break;
         case Phase::kIdle:
         case Phase::kDone:
           break;
@@ -302,7 +317,9 @@ class Planner {
   int flyable_turns() const { return fly_turns_; }
 
  private:
-  enum class Phase : std::uint8_t { kIdle, kInit, kSwarm, kRefine, kGuide, kFlyable, kDetour, kDone };
+  enum class Phase : std::uint8_t {
+    kIdle, kInit, kSwarm, kRefine, kGuide, kFlyable, kDetour, kRetrace, kRetraceTail, kDone
+  };
   // What the limit-aware search gave: not run, a route (waiting in
   // fly_route_, then polished), a proof that the lattice holds no flyable
   // path, a route over MaxWaypoints, or no answer (its store ran out, or
@@ -372,6 +389,14 @@ class Planner {
 
   // The replan (planner_replan.hpp).
   bool replan_ahead(const Grid& grid, const Cell& from, std::uint32_t seed);
+  bool keep_or_detour();
+  void begin_detour();
+  void finish_tail();
+  void finish_retrace();
+  bool pick_replan_candidate();
+  Waypoints& spare(int k);
+  void adopt_retraced();
+  int retraced_into(Waypoints& out);
   void evaluate_ahead(const Vec3* path, int count);
   Status refuse(Status why);
   void finish_detour();
@@ -383,7 +408,9 @@ class Planner {
   // refined once already, so it stops after kReplanStall iterations without
   // progress (or the params' window, when shorter).
   static constexpr std::uint16_t kReplanStall = 5;
-  static constexpr int kDetourMargin = 2;  // waypoints refined on either side of a detour
+  // Waypoints refined on either side of a detour: a cold plan refines the
+  // whole path, and a replan that refined less measured longer.
+  static constexpr int kDetourMargin = 64;
   std::uint16_t stall_window() const;
   int refine_begin() const;
   int refine_stop() const;
@@ -399,6 +426,16 @@ class Planner {
   // points, the vehicle's cell first) and the detour's ends in it.
   Replan replan_ = Replan::kNone;
   int ahead_count_ = 0;  // its interior points wait in fly_route_, unused by a replan's detour
+  // A replan's retraced route, free and within the limits, waiting in spare(0)
+  // while the path ahead is tried: its cost and waypoint count.
+  bool have_retraced_ = false;
+  int retraced_n_ = 0;
+  PathCost retraced_cost_{0U, 0.0F, 0.0F};
+  // The first of two refined candidates, waiting in spare(1): its cost, count, kind.
+  bool have_other_ = false;
+  int other_n_ = 0;
+  Replan other_kind_ = Replan::kNone;
+  PathCost other_cost_{0U, 0.0F, 0.0F};
   Cell detour_before_{0, 0, 0};
   Cell detour_after_{0, 0, 0};
   int detour_from_ = 0;

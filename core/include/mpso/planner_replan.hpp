@@ -61,6 +61,8 @@ inline bool Planner<Grid, MaxParticles, MaxWaypoints>::replan_ahead(const Grid& 
   for (int i = seg + 1; i < count; ++i)
     if (ahead > 1 || !(points[i] == here)) path[ahead++] = points[i];
   if (ahead < 2) path[ahead++] = eval_.goal();  // `from` is where the last path ended
+  // (The retraced route and a refined candidate wait in particles 0 and 1.)
+  const bool wave_held = MaxParticles >= 2 && guide_.holds_wave_to(grid, goal_cell_);  // before setup() forgets it
   const Params last = params_;  // a copy: setup() assigns params_
   (void)setup(grid, from, goal_cell_, last, seed, guide_.scratch(), fly_lent_);  // validated above
   seed_ = seed;
@@ -71,22 +73,144 @@ inline bool Planner<Grid, MaxParticles, MaxWaypoints>::replan_ahead(const Grid& 
     path[1] = onto;
     evaluate_ahead(path, ++ahead);
   }
+  for (int i = 1; i + 1 < ahead; ++i) fly_route_.col(i - 1) = path[i];  // free until a widened search's lattice
+  ahead_count_ = ahead;
+  if (wave_held) {
+    // First the route the last wave's labels give from here, as a cold plan
+    // would trace it from a new wave: it competes with the path ahead.
+    guide_.begin_retrace(grid, from);
+    phase_ = Phase::kRetrace;
+    return true;
+  }
+  return keep_or_detour();
+}
+
+// The path ahead (gbest, evaluated) kept and refined when it is free and
+// within the limits; else a detour begun; false when it must widen.
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline bool Planner<Grid, MaxParticles, MaxWaypoints>::keep_or_detour() {
+  Vec3 path[static_cast<std::size_t>(MaxWaypoints) + 2U];
+  for (int i = 0; i < ahead_count_; ++i) path[i] = ahead_point(i);
+  const Grid& grid = eval_.grid();
   if (gbest_cost_.feasible()) {
     begin_refining();
     return true;
   }
-  const int cut = blocked_segment(grid, path, ahead);
+  const int cut = blocked_segment(grid, path, ahead_count_);
   if (cut < 0 || !guide_.available()) return false;  // free but over the flight limits, or no scratch for a detour
   replan_ = Replan::kRepaired;
   detour_from_ = cut;
-  detour_to_ = rejoin(grid, path, ahead, cut);
-  for (int i = 1; i + 1 < ahead; ++i) fly_route_.col(i - 1) = path[i];  // free until a widened search's lattice
-  ahead_count_ = ahead;
+  detour_to_ = rejoin(grid, path, ahead_count_, cut);
   detour_before_ = cell_at(path[cut]);
   detour_after_ = cell_at(first_free_after(grid, path[detour_to_ - 1], path[detour_to_]));
-  guide_.begin(eval_.grid(), detour_after_, 0);
-  phase_ = Phase::kDetour;
+  if (MaxParticles >= 2 && guide_.holds_wave_to(grid, goal_cell_)) {
+    // Past the cut, the route the last wave gives from there, before the
+    // detour's wave clears it: a cold plan would not keep the old tail.
+    guide_.begin_retrace(grid, detour_after_);
+    phase_ = Phase::kRetraceTail;
+    return true;
+  }
+  begin_detour();
   return true;
+}
+
+// The detour's wave: 26-neighbour moves (pass 1), as a cold plan's second guide.
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline void Planner<Grid, MaxParticles, MaxWaypoints>::begin_detour() {
+  guide_.begin(eval_.grid(), detour_after_, 1);
+  phase_ = Phase::kDetour;
+}
+
+// The tail's retrace ended: its turning points, when it has a route that
+// fits, replace the path ahead after the cut; then the detour.
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline void Planner<Grid, MaxParticles, MaxWaypoints>::finish_tail() {
+  Vec3 turns[static_cast<std::size_t>(MaxWaypoints)];
+  const int m = guide_.take_retrace(detour_after_, turns);
+  if (m >= 0 && detour_to_ + m - 1 <= MaxWaypoints) {
+    for (int k = 0; k < m; ++k) fly_route_.col(detour_to_ + k - 1) = turns[k];
+    ahead_count_ = detour_to_ + m + 1;  // then the goal
+  }
+  begin_detour();
+}
+
+// The retrace ended: its route, when it has one free and within the
+// limits, waits in spare(0) as a second candidate; the path ahead goes on
+// as without a held wave. When that cannot go on, the retraced route is
+// refined alone (kRerouted), else the replan widens.
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline void Planner<Grid, MaxParticles, MaxWaypoints>::finish_retrace() {
+  const int kept_n = waypoints();
+  const int m = retraced_into(spare(0));
+  if (m >= 0) {
+    ++evaluations_;
+    const PathCost traced = eval_.evaluate(spare(0));
+    if (traced.feasible()) {
+      retraced_cost_ = traced;
+      retraced_n_ = waypoints();
+      have_retraced_ = true;
+    }
+    eval_.set_waypoints(kept_n);  // gbest keeps the path ahead's count
+  }
+  if (keep_or_detour()) return;
+  if (have_retraced_) adopt_retraced();  // rather than a full plan
+  else widen();
+}
+
+// A replan refines up to two candidates, one after the other: the path
+// ahead (kept or detoured) and the retraced route. When the first ends, it
+// waits in spare(1) and the second is refined (false: the search goes on);
+// when the second ends, gbest becomes the better of the two.
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline bool Planner<Grid, MaxParticles, MaxWaypoints>::pick_replan_candidate() {
+  if (have_retraced_) {
+    if (best_cost().feasible()) {
+      spare(1) = gbest_;
+      other_cost_ = gbest_cost_;
+      other_n_ = waypoints();
+      other_kind_ = replan_;
+      have_other_ = true;
+    }
+    adopt_retraced();
+    return false;
+  }
+  if (have_other_ && (!gbest_cost_.feasible() || other_cost_ < gbest_cost_)) {
+    eval_.set_waypoints(other_n_);
+    gbest_ = spare(1);
+    gbest_cost_ = other_cost_;
+    replan_ = other_kind_;
+  }
+  have_other_ = false;
+  return true;
+}
+
+// A replan's particle storage, unused while it refines (two particles or more).
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline auto Planner<Grid, MaxParticles, MaxWaypoints>::spare(int k) -> Waypoints& {
+  return x_[MaxParticles > 1 ? k : 0];
+}
+
+// The retraced route (waiting in spare(0)) becomes gbest, refined whole.
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline void Planner<Grid, MaxParticles, MaxWaypoints>::adopt_retraced() {
+  eval_.set_waypoints(retraced_n_);
+  gbest_ = spare(0);
+  gbest_cost_ = retraced_cost_;
+  have_retraced_ = false;
+  replan_ = Replan::kRerouted;
+  begin_refining();
+}
+
+// The retraced route spread over `out` (the waypoint count grown when its
+// turns need more); its turn count, or -1 when there is none.
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline int Planner<Grid, MaxParticles, MaxWaypoints>::retraced_into(Waypoints& out) {
+  Vec3 turns[static_cast<std::size_t>(MaxWaypoints)];
+  const int m = guide_.take_retrace(start_cell_, turns);
+  if (m < 0) return -1;
+  if (m > waypoints()) eval_.set_waypoints(m);
+  spread_along(turns, m, out);
+  return m;
 }
 
 // gbest becomes path[0..count) (its first point the search's start),
@@ -118,8 +242,11 @@ inline void Planner<Grid, MaxParticles, MaxWaypoints>::finish_detour() {
   if (r == Splice::kUnreachable) {
     finish(StopReason::kProvenUnreachable);  // the goal's side of the cut does not reach the vehicle's
   } else if (r == Splice::kWiden) {
-    widen();
+    if (have_retraced_) adopt_retraced();
+    else widen();
   } else {
+    ++evaluations_;
+    gbest_cost_ = eval_.evaluate(gbest_);
     refine_detour();
   }
 }
@@ -162,13 +289,11 @@ inline auto Planner<Grid, MaxParticles, MaxWaypoints>::splice_detour() -> Splice
   return Splice::kSpliced;
 }
 
-// The spliced path evaluated, then refined around the detour.
+// The spliced path (gbest, evaluated) refined around the detour.
 template <class Grid, int MaxParticles, int MaxWaypoints>
 inline void Planner<Grid, MaxParticles, MaxWaypoints>::refine_detour() {
   const Cell before = detour_before_;
   const Cell after = detour_after_;
-  ++evaluations_;
-  gbest_cost_ = eval_.evaluate(gbest_);
   begin_refining();
   // Only the detour and kDetourMargin waypoints on either side are refined (the
   // kept parts were refined by the last search): from the cell before the

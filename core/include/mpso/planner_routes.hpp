@@ -128,6 +128,7 @@ inline bool Planner<Grid, MaxParticles, MaxWaypoints>::exact_midpoint(const Vec3
 template <class Grid, int MaxParticles, int MaxWaypoints>
 inline void Planner<Grid, MaxParticles, MaxWaypoints>::finish(StopReason why) {
   stop_reason_ = why;
+  if (replan_refining_ && why != StopReason::kEvaluationLimit && !pick_replan_candidate()) return;
   if (replan_refining_ && !best_cost().feasible() && why != StopReason::kEvaluationLimit) {
     widen();  // the detour did not give a flyable path
     return;

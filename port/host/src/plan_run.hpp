@@ -144,8 +144,8 @@ inline double ms_since(std::chrono::steady_clock::time_point t0) {
 }
 
 inline const char* replan_kind_name(int kind) {
-  static const char* const kNames[] = {"none", "kept", "repaired", "widened"};
-  return kind >= 0 && kind < 4 ? kNames[kind] : "none";
+  static const char* const kNames[] = {"none", "kept", "repaired", "widened", "rerouted"};
+  return kind >= 0 && kind < 5 ? kNames[kind] : "none";
 }
 
 // --events: for each event the vehicle's point at its fraction of the
