@@ -73,6 +73,17 @@ mpso::Cell plan_and_fly(const mpso::Params& params) {
   return from;
 }
 
+// A wave to another goal in the suite's scratch: the planner's last wave is
+// gone, so a replan cannot retrace it.
+void overwrite_wave() {
+  const mpso::Cell elsewhere{1, 14, 14};
+  mpso::GuideSeeder<Grid, Planner::kMaxWaypoints> other;
+  other.reset(&g_guide);
+  other.begin(g_grid, elsewhere, 0);
+  mpso::Vec3 route[Planner::kMaxWaypoints];
+  REQUIRE(other.take_route(kStart, elsewhere, route) >= 0);
+}
+
 }  // namespace
 
 // One test case: doctest registers each case on the heap at start-up, and
@@ -81,6 +92,7 @@ TEST_CASE("replan after the map changed") {
   SUBCASE("a change away from the path keeps the path ahead, only refined") {
     const mpso::Params params = mpso::tuned_preset();
     const mpso::Cell from = plan_and_fly(params);
+    overwrite_wave();  // (with the wave held, the route it gives from `from` competes: below)
     mpso::Vec3 old_path[Planner::kMaxPathPoints];
     const int old_count = mpso::best_points(g_planner, old_path, Planner::kMaxPathPoints);
     g_grid.fill_box(mpso::CellBox{{13, 1, 1}, {14, 2, 2}});  // far from the path
@@ -228,11 +240,7 @@ TEST_CASE("replan after the map changed") {
   SUBCASE("a scratch another wave used since is not retraced") {
     const mpso::Params params = mpso::tuned_preset();
     const mpso::Cell from = plan_and_fly(params);
-    mpso::GuideSeeder<Grid, Planner::kMaxWaypoints> other;
-    other.reset(&g_guide);
-    other.begin(g_grid, mpso::Cell{1, 14, 14}, 0);  // a wave to another goal overwrites the labels
-    mpso::Vec3 route[Planner::kMaxWaypoints];
-    REQUIRE(other.take_route(kStart, mpso::Cell{1, 14, 14}, route) >= 0);
+    overwrite_wave();
     g_grid.fill_box(box_around(mpso::cell_at(point_at(g_planner, 0.55F)), 2));
     REQUIRE(g_planner.replan(g_grid, from, 2U) == mpso::Status::kOk);
     CHECK(g_planner.replan_kind() == Planner::Replan::kRepaired);

@@ -98,7 +98,7 @@ class Planner {
     if (s != Status::kOk) return s;
     replan_ = Replan::kNone;
     if (guide_.available() && params_.guide_first) {
-      guide_.begin(eval_.grid(), goal_cell_, 0);
+      guide_.begin(eval_.grid(), goal_cell_, both_guides_first() ? 1 : 0);
       phase_ = Phase::kGuide;
     } else {
       begin_flyable();
@@ -380,6 +380,7 @@ class Planner {
 
   // The guide and lattice routes, and the end of the search (planner_routes.hpp).
   void finish_guide();
+  bool both_guides_first() const;
   void grow_waypoints(int n);
   void spread_along(const Vec3* turns, int m, Waypoints& out) const;
   static bool exact_midpoint(const Vec3& a, const Vec3& b);

@@ -36,7 +36,7 @@ inline void Planner<Grid, MaxParticles, MaxWaypoints>::finish_guide() {
     Waypoints& x = x_[guide_particle(pass)];
     for (int i = 0; i < m; ++i) x.col(i) = turns[i];
     route_turns_[pass] = m;
-    guide_seeded_ = pass + 1;
+    if (guide_seeded_ < pass + 1) guide_seeded_ = pass + 1;
     if (m > waypoints()) eval_.set_waypoints(m);  // every particle gets the room the route needs
   } else {
     if (m > waypoints()) grow_waypoints(m);
@@ -47,7 +47,12 @@ inline void Planner<Grid, MaxParticles, MaxWaypoints>::finish_guide() {
   }
   // The face wave's and the diagonal wave's routes often go different ways
   // round a building; the swarm keeps whichever is shorter.
-  if (pass == 0 && params_.guide_diagonal && (!before_swarm || params_.particles > 2)) {
+  if (before_swarm && pass == 1 && both_guides_first()) {
+    guide_.begin(eval_.grid(), goal_cell_, 0);
+    phase_ = Phase::kGuide;
+    return;
+  }
+  if (pass == 0 && params_.guide_diagonal && !before_swarm) {
     guide_.begin(eval_.grid(), goal_cell_, 1);
     phase_ = Phase::kGuide;
     return;
@@ -62,6 +67,14 @@ inline void Planner<Grid, MaxParticles, MaxWaypoints>::finish_guide() {
       for (int a = 0; a < 3; ++a) x_[k](a, i) = gbest_(a, i) + rng_.uniform(-1.0F, 1.0F);
     settle(x_[k]);
   }
+}
+
+// Both guide routes seed particles before the swarm: the diagonal wave runs
+// first, so the face wave's labels are the ones left in the scratch for a
+// replan to retrace (on 64^3 cities its routes refine shorter more often).
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline bool Planner<Grid, MaxParticles, MaxWaypoints>::both_guides_first() const {
+  return params_.guide_diagonal && params_.particles > 2;
 }
 
 // The guide_after fallback found a route with more turning points than the
