@@ -40,3 +40,8 @@ target_compile_definitions(mpso_c64 PUBLIC MPSO_C_GRID_X=64 MPSO_C_GRID_Y=64 MPS
 add_executable(mpso-replan-bar replan/replan_bar.c replan/path_check.cpp)
 target_include_directories(mpso-replan-bar PRIVATE ${PROJECT_SOURCE_DIR}/host_tests)
 target_link_libraries(mpso-replan-bar PRIVATE mpso_c64 mpso::warnings m)
+# The same replan cases on the Moving AI A1 map (the core directly, at A1's
+# capacity); bench/replan/run.py --family movingai runs it.
+add_executable(mpso-replan-a1 replan/replan_a1.cpp)
+target_include_directories(mpso-replan-a1 PRIVATE ${PROJECT_SOURCE_DIR}/host_tests)
+target_link_libraries(mpso-replan-a1 PRIVATE mpso::core mpso::scenario mpso::warnings)

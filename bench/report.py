@@ -29,6 +29,12 @@ PLANNER_ORDER = ["thetastar", "astar", "mpso-tuned", "mpso-paper", "pso-plain"] 
 OMPL = OMPL_RAW + OMPL_SIMPLIFIED
 
 
+def table_head(md, columns):
+    """A markdown table's header row and rule, for `columns` (a list of names)."""
+    md.append("| " + " | ".join(columns) + " |")
+    md.append("|" + "---|" * len(columns))
+
+
 def load(path):
     if not os.path.exists(path):
         return []
@@ -215,8 +221,8 @@ def main():
 
     # headline table
     md.append("## Headline: every planner on every family\n")
-    md.append("| family | planner | success | length / Theta* mean | worst | evaluations (median) | wall ms (median) | CPU ms (median) | memory |")
-    md.append("|---|---|---|---|---|---|---|---|---|")
+    table_head(md, ["family", "planner", "success", "length / Theta* mean", "worst", "evaluations (median)",
+                    "wall ms (median)", "CPU ms (median)", "memory"])
     for g in groups:
         if g.startswith("scaling"):
             continue
@@ -236,8 +242,8 @@ def main():
 
     # paper vs tuned
     md.append("## MPSO presets: paper vs tuned (and plain PSO)\n")
-    md.append("| family | preset | success | length / Theta* mean | worst | evaluations median | mean | iterations median |")
-    md.append("|---|---|---|---|---|---|---|---|")
+    table_head(md, ["family", "preset", "success", "length / Theta* mean", "worst", "evaluations median", "mean",
+                    "iterations median"])
     for g in groups:
         if g.startswith("sealed"):
             continue

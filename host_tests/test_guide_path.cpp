@@ -126,6 +126,22 @@ WideGrid g_wide;
 mpso::GuideScratch<WideGrid> g_wide_scratch;
 Reference<WideGrid, kWideEx, kWideEy, kWideEz> g_wide_reference;
 
+// A wave of `kind` (0: face moves, 1: all 26) from `goal` grown to `start`,
+// against the reference BFS: the start reached exactly when the reference
+// reaches it, in as many layers as its distance. The reference's distance,
+// -1 when it does not reach the start.
+template <class G, class Ref>
+int wave_against_reference(mpso::GuideWave<G>& wave, const G& grid, mpso::GuideScratch<G>& scratch, Ref& ref,
+                           const mpso::Cell& start, const mpso::Cell& goal, int kind) {
+  const bool all = kind == 1;
+  const int expected = ref.distance(grid, goal, start, all);
+  wave.begin(grid, goal, scratch, all ? mpso::GuideMoves::kAll : mpso::GuideMoves::kFaces);
+  grow_to_end(wave, grid, start);
+  REQUIRE(wave.reached_start() == (expected >= 0));
+  if (expected >= 0) CHECK(wave.layers() == static_cast<std::uint32_t>(expected));
+  return expected;
+}
+
 }  // namespace
 
 TEST_CASE("guide wave: distances and reachability match a plain BFS, both kinds of move") {
@@ -136,15 +152,9 @@ TEST_CASE("guide wave: distances and reachability match a plain BFS, both kinds 
     const auto [start, goal] = random_trial(g_grid, rng, trial % 3 == 0 ? 0.68F : 0.25F);
     int by_kind[2] = {0, 0};
     for (int kind = 0; kind < 2; ++kind) {
-      const bool all = kind == 1;
-      const int expected = g_reference.distance(g_grid, goal, start, all);
-      wave.begin(g_grid, goal, g_scratch, all ? mpso::GuideMoves::kAll : mpso::GuideMoves::kFaces);
-      grow_to_end(wave, g_grid, start);
       CAPTURE(trial);
       CAPTURE(kind);
-      REQUIRE(wave.reached_start() == (expected >= 0));
-      if (expected >= 0) CHECK(wave.layers() == static_cast<std::uint32_t>(expected));
-      by_kind[kind] = expected;
+      by_kind[kind] = wave_against_reference(wave, g_grid, g_scratch, g_reference, start, goal, kind);
     }
     // A box-free diagonal move has a face route through its box: same cells reachable.
     CHECK((by_kind[0] >= 0) == (by_kind[1] >= 0));
@@ -170,17 +180,9 @@ TEST_CASE("guide wave on rows of three words: distances match a plain BFS, both 
     const auto [start, goal] = random_trial(g_wide, rng, trial % 4 == 0 ? 0.55F : 0.2F, {kWideEx, kWideEy, kWideEz});
     across_words += start.x / 32 != goal.x / 32 ? 1 : 0;
     for (int kind = 0; kind < 2; ++kind) {
-      const bool all = kind == 1;
-      const int expected = g_wide_reference.distance(g_wide, goal, start, all);
-      wave.begin(g_wide, goal, g_wide_scratch, all ? mpso::GuideMoves::kAll : mpso::GuideMoves::kFaces);
-      grow_to_end(wave, g_wide, start);
       CAPTURE(trial);
       CAPTURE(kind);
-      REQUIRE(wave.reached_start() == (expected >= 0));
-      if (expected >= 0) {
-        CHECK(wave.layers() == static_cast<std::uint32_t>(expected));
-        ++reached;
-      }
+      if (wave_against_reference(wave, g_wide, g_wide_scratch, g_wide_reference, start, goal, kind) >= 0) ++reached;
       // No label outside the extent: the cells x >= 67 of a row's last word read as free bits.
       std::uint32_t outside = 0U;
       for (int z = 0; z < kWideEz; ++z)

@@ -73,6 +73,17 @@ mpso::Cell plan_and_fly(const mpso::Params& params) {
   return from;
 }
 
+// The replanned path checked independently; then a cold plan from `from`
+// on the same grid: the replanned length at most `ratio` times its length.
+void check_valid_near_cold(const mpso::Cell& from, const mpso::Params& params, float ratio) {
+  const mpso_test::Checked c = mpso_test::check_planner_path(g_grid, g_planner, from, kGoal);
+  CAPTURE(c.why);
+  CHECK(c.valid);
+  const float replanned = g_planner.best_cost().length;
+  REQUIRE(g_planner.plan(g_grid, from, kGoal, params, 2U, &g_guide) == mpso::Status::kOk);
+  CHECK(replanned <= ratio * g_planner.best_cost().length);
+}
+
 // A wave to another goal in the suite's scratch: the planner's last wave is
 // gone, so a replan cannot retrace it.
 void overwrite_wave() {
@@ -121,13 +132,8 @@ TEST_CASE("replan after the map changed") {
     REQUIRE_FALSE(g_grid.blocked(from));
     CHECK(g_planner.replan(g_grid, from, 2U) == mpso::Status::kOk);
     CHECK(g_planner.replan_kind() == Planner::Replan::kRepaired);
-    const mpso_test::Checked c = mpso_test::check_planner_path(g_grid, g_planner, from, kGoal);
-    CAPTURE(c.why);
-    CHECK(c.valid);
-    const float replanned = g_planner.best_cost().length;
-    REQUIRE(g_planner.plan(g_grid, from, kGoal, params, 2U, &g_guide) == mpso::Status::kOk);  // cold, the same cell
     // Within 10 % on this small world (the bar, 5 % on 64^3 cities, is bench/replan/run.py's).
-    CHECK(replanned <= 1.10F * g_planner.best_cost().length);
+    check_valid_near_cold(from, params, 1.10F);
   }
 
   SUBCASE("stepped or in one call, the same bits") {
@@ -227,12 +233,7 @@ TEST_CASE("replan after the map changed") {
       REQUIRE(g_planner.replan(g_grid, from, 2U) == mpso::Status::kOk);
       if (g_planner.replan_kind() == Planner::Replan::kRerouted) ++rerouted;
       CHECK(g_planner.replan_kind() != Planner::Replan::kWidened);
-      const mpso_test::Checked c = mpso_test::check_planner_path(g_grid, g_planner, from, kGoal);
-      CAPTURE(c.why);
-      CHECK(c.valid);
-      const float replanned = g_planner.best_cost().length;
-      REQUIRE(g_planner.plan(g_grid, from, kGoal, params, 2U, &g_guide) == mpso::Status::kOk);  // cold, the same cell
-      CHECK(replanned <= 1.05F * g_planner.best_cost().length);
+      check_valid_near_cold(from, params, 1.05F);
     }
     CHECK(rerouted >= 1);
   }

@@ -3,11 +3,14 @@
 (bench/replan/replan_bar.c, 64^3 grids, 32 waypoints).
 
   bench/replan/run.py BUILD_DIR [--family urban] [--edge 64] [--seeds 12001-12020]
+  bench/replan/run.py BUILD_DIR --family movingai [--rows 0:250:40]
 
 Generates the worlds with mpso-worldgen, writes them in the bar program's
 text format, runs it, and prints one markdown row per case: replans ok, paths
 free by the independent check, median and worst replan / cold time, worst
-length / cold length, and the median evaluations of each.
+length / cold length, and the median evaluations of each. With movingai, rows
+FIRST, FIRST + STRIDE, ... (COUNT of them) of the A1 map instead
+(mpso-replan-a1: the same cases on the core at A1's capacity, one run each).
 """
 import argparse
 import json
@@ -40,7 +43,23 @@ def main():
     ap.add_argument("--family", default="urban")
     ap.add_argument("--edge", default="64")
     ap.add_argument("--seeds", default="12001-12020")
+    ap.add_argument("--rows", default="0:250:40", help="movingai: FIRST:STRIDE:COUNT")
+    ap.add_argument("--movingai-dir", default=os.path.join(os.path.dirname(__file__), "../../../shared/data/movingai"))
     a = ap.parse_args()
+    if a.family == "movingai":
+        m = os.path.join(a.movingai_dir, "A1.3dmap")
+        cmd = [f"{a.build}/bench/mpso-replan-a1", m, m + ".3dscen"] + a.rows.split(":")
+        title = f"Moving AI A1, rows {a.rows} (first:stride:count), mpso-replan-a1 (core, tuned preset, seed 1, one run)"
+    else:
+        cmd = [f"{a.build}/bench/mpso-replan-bar"] + generate(a)
+        title = f"{a.family} {a.edge}^3, seeds {a.seeds}, mpso-replan-bar (C API, tuned preset, seed 1, fastest of 3)"
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0 and not r.stdout:
+        sys.exit(r.stderr)
+    table(r, title)
+
+
+def generate(a):
     work = tempfile.mkdtemp(prefix="mpso-replan-")
     worlds = []
     for s in seeds(a.seeds):
@@ -50,12 +69,15 @@ def main():
         t = j[:-5] + ".txt"
         to_text(j, t)
         worlds.append(t)
-    r = subprocess.run([f"{a.build}/bench/mpso-replan-bar"] + worlds, capture_output=True, text=True)
+    return worlds
+
+
+def table(r, title):
     rows = {"A": [], "B": []}
     for line in r.stdout.splitlines():
         kv = dict(re.findall(r"(\w+)=(\S+)", line))
         rows[kv["case"]].append(kv)
-    print(f"{a.family} {a.edge}^3, seeds {a.seeds}, mpso-replan-bar (C API, tuned preset, seed 1, fastest of 3)")
+    print(title)
     print()
     print("| case | worlds | replans ok | agree (no path, like the cold plan) | free (independent) | "
           "replan / cold time (median / worst) | length / cold (median / worst) | over the length bar | "

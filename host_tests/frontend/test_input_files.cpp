@@ -14,12 +14,13 @@
 #include "mpso_host/octomap.hpp"
 #include "mpso_host/scenario.hpp"
 #include "support/temp_dir.hpp"
+#include "support/refusals.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-bool mentions(const std::string& message, const std::string& word) { return message.find(word) != std::string::npos; }
+using mpso_test::mentions;
 
 using mpso_test::TempDir;
 

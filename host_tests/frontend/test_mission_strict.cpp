@@ -6,6 +6,7 @@
 #include <string>
 
 #include "mpso_host/mission.hpp"
+#include "support/refusals.hpp"
 
 namespace {
 
@@ -18,7 +19,7 @@ std::string wpl_error(const std::string& item_row) {
   return e;
 }
 
-bool mentions(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using mpso_test::mentions;
 
 const char* const kPlan = R"({"fileType": "Plan", "version": 1, "mission": {"version": 2, "firmwareType": 12,
   "vehicleType": 2, "cruiseSpeed": 15, "hoverSpeed": 5, "plannedHomePosition": [47, 8, 400], "items": []}})";
@@ -27,16 +28,20 @@ const char* const kPlan = R"({"fileType": "Plan", "version": 1, "mission": {"ver
 
 TEST_CASE("mission: the WPL reader reads every number whole and every field in its domain") {
   CHECK(wpl_error("1\t0\t3\t16\t0\t0\t0\t0\t47.001\t8\t10\t1\n") == "");
-  CHECK(mentions(wpl_error("1\t0\t3\t16\t0\t0\t0\t0\t 47\t8\t10\t1\n"), "line 3: field 9 is not a finite number"));
-  CHECK(mentions(wpl_error("1\t0\t3\t16\t0\t0\t0\t0\t+47\t8\t10\t1\n"), "field 9 is not a finite number"));
-  CHECK(mentions(wpl_error("1\t0\t3\t16\t0\t0\t0\t0\t0x2f\t8\t10\t1\n"), "field 9 is not a finite number"));
-  CHECK(mentions(wpl_error("1\t0\t3\t16\t0\t0\t0\tnan\t47\t8\t10\t1\n"), "field 8 is not a finite number"));
-  CHECK(mentions(wpl_error("1\t0\t3\t16\t0\t0\t0\t0\t47\t8\tinf\t1\n"), "field 11 is not a finite number"));
-  CHECK(mentions(wpl_error("1\t0\t3\t16\t0\t0\t0\t0\t47\t8\t1e999\t1\n"), "field 11 is not a finite number"));
-  CHECK(mentions(wpl_error(" 1\t0\t3\t16\t0\t0\t0\t0\t47\t8\t10\t1\n"), "field 1 is not an integer"));
-  CHECK(mentions(wpl_error("+1\t0\t3\t16\t0\t0\t0\t0\t47\t8\t10\t1\n"), "field 1 is not an integer"));
-  CHECK(mentions(wpl_error("1\t2\t3\t16\t0\t0\t0\t0\t47\t8\t10\t1\n"), "line 3: CURRENT WP is not 0 or 1"));
-  CHECK(mentions(wpl_error("1\t0\t3\t16\t0\t0\t0\t0\t47\t8\t10\t1\t\n"), "13 tab-separated fields, not 12"));
+  // An item row (after the home row) and what its error says.
+  const mpso_test::Refusal refused[] = {
+      {"1\t0\t3\t16\t0\t0\t0\t0\t 47\t8\t10\t1\n", "line 3: field 9 is not a finite number"},
+      {"1\t0\t3\t16\t0\t0\t0\t0\t+47\t8\t10\t1\n", "field 9 is not a finite number"},
+      {"1\t0\t3\t16\t0\t0\t0\t0\t0x2f\t8\t10\t1\n", "field 9 is not a finite number"},
+      {"1\t0\t3\t16\t0\t0\t0\tnan\t47\t8\t10\t1\n", "field 8 is not a finite number"},
+      {"1\t0\t3\t16\t0\t0\t0\t0\t47\t8\tinf\t1\n", "field 11 is not a finite number"},
+      {"1\t0\t3\t16\t0\t0\t0\t0\t47\t8\t1e999\t1\n", "field 11 is not a finite number"},
+      {" 1\t0\t3\t16\t0\t0\t0\t0\t47\t8\t10\t1\n", "field 1 is not an integer"},
+      {"+1\t0\t3\t16\t0\t0\t0\t0\t47\t8\t10\t1\n", "field 1 is not an integer"},
+      {"1\t2\t3\t16\t0\t0\t0\t0\t47\t8\t10\t1\n", "line 3: CURRENT WP is not 0 or 1"},
+      {"1\t0\t3\t16\t0\t0\t0\t0\t47\t8\t10\t1\t\n", "13 tab-separated fields, not 12"},
+  };
+  mpso_test::check_refusals(refused, wpl_error);
   mpso_host::Mission m;
   CHECK(mentions(mpso_host::parse_wpl("QGC WPL 110 \n", m), "first line is not \"QGC WPL 110\""));
 }

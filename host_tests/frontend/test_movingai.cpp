@@ -9,10 +9,11 @@
 
 #include "mpso_host/scenario.hpp"
 #include "support/movingai_data.hpp"
+#include "support/refusals.hpp"
 
 namespace {
 
-bool mentions(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using mpso_test::mentions;
 
 std::string map_error(const std::string& text) {
   mpso_host::Scenario s;
@@ -78,26 +79,28 @@ TEST_CASE("Moving AI scenario: exact version, the map's name, eight fields, line
   CHECK(rows_error("version 1\nC:\\maps\\m.3dmap\r\n") == "");
   CHECK(rows_error("version 1\nm.3dmap\n", "m.3dmap") == "");
 
-  CHECK(mentions(rows_error(""), "m.3dscen:1: expected \"version 1\""));
-  CHECK(mentions(rows_error("version 2\nm.3dmap\n"), "m.3dscen:1: expected \"version 1\""));
-  CHECK(mentions(rows_error("version 1.0\nm.3dmap\n"), ":1: expected \"version 1\""));
-  CHECK(mentions(rows_error("version 1 junk\nm.3dmap\n"), ":1: expected \"version 1\""));
-  CHECK(mentions(rows_error("versionX\nm.3dmap\n"), ":1: expected \"version 1\""));
-  CHECK(mentions(rows_error("version 1\n"), "m.3dscen:2: expected the map's name"));
-  CHECK(mentions(rows_error("version 1\nm.3dmap extra\n"), ":2: expected the map's name"));
-  CHECK(mentions(rows_error("version 1\nA1.3dmap\n"), "m.3dscen:2: the rows are for map \"A1.3dmap\", not \"m.3dmap\""));
-  CHECK(mentions(rows_error("version 1\nM.3dmap\n"), "not \"m.3dmap\""));
-  CHECK(mentions(rows_error("version 1\nm.3dmap\n0 0 0 3 2 1 4.5 1.0 7\n"),
-                 "m.3dscen:3: row 0: expected 8 fields \"sx sy sz gx gy gz optimal ratio\", got 9"));
-  CHECK(mentions(rows_error("version 1\nm.3dmap\n0 0 0 3 2 1 4.5\n"), ":3: row 0: expected 8 fields"));
-  CHECK(mentions(rows_error("version 1\nm.3dmap\n0 0 0 3 2 1 4.5 1\n\n0 0 0 4 2 1 4.5 1\n"),
-                 "m.3dscen:5: row 1: goal x \"4\" is out of range [0, 3] (outside the map [4, 3, 2])"));
-  CHECK(mentions(rows_error("version 1\nm.3dmap\n0 0 2 3 2 1 4.5 1\n"), "row 0: start z \"2\" is out of range"));
-  CHECK(mentions(rows_error("version 1\nm.3dmap\n0 0 0 3 2 1 4.5x 1\n"), "row 0: optimal length \"4.5x\" is not a finite"));
-  CHECK(mentions(rows_error("version 1\nm.3dmap\n0 0 0 3 2 1 1e999 1\n"), "optimal length \"1e999\""));
-  CHECK(mentions(rows_error("version 1\nm.3dmap\n0 0 0 3 2 1 nan 1\n"), "optimal length \"nan\""));
-  CHECK(mentions(rows_error("version 1\nm.3dmap\n0 0 0 3 2 1 4 -1\n"), "heuristic ratio \"-1\""));
-  CHECK(mentions(rows_error("version 1\nm.3dmap\n0 0 0 3 2 1 4 inf\n"), "heuristic ratio \"inf\""));
+  // A scenario file's text and what its error says.
+  const mpso_test::Refusal refused[] = {
+      {"", "m.3dscen:1: expected \"version 1\""},
+      {"version 2\nm.3dmap\n", "m.3dscen:1: expected \"version 1\""},
+      {"version 1.0\nm.3dmap\n", ":1: expected \"version 1\""},
+      {"version 1 junk\nm.3dmap\n", ":1: expected \"version 1\""},
+      {"versionX\nm.3dmap\n", ":1: expected \"version 1\""},
+      {"version 1\n", "m.3dscen:2: expected the map's name"},
+      {"version 1\nm.3dmap extra\n", ":2: expected the map's name"},
+      {"version 1\nA1.3dmap\n", "m.3dscen:2: the rows are for map \"A1.3dmap\", not \"m.3dmap\""},
+      {"version 1\nM.3dmap\n", "not \"m.3dmap\""},
+      {"version 1\nm.3dmap\n0 0 0 3 2 1 4.5 1.0 7\n", "m.3dscen:3: row 0: expected 8 fields \"sx sy sz gx gy gz optimal ratio\", got 9"},
+      {"version 1\nm.3dmap\n0 0 0 3 2 1 4.5\n", ":3: row 0: expected 8 fields"},
+      {"version 1\nm.3dmap\n0 0 0 3 2 1 4.5 1\n\n0 0 0 4 2 1 4.5 1\n", "m.3dscen:5: row 1: goal x \"4\" is out of range [0, 3] (outside the map [4, 3, 2])"},
+      {"version 1\nm.3dmap\n0 0 2 3 2 1 4.5 1\n", "row 0: start z \"2\" is out of range"},
+      {"version 1\nm.3dmap\n0 0 0 3 2 1 4.5x 1\n", "row 0: optimal length \"4.5x\" is not a finite"},
+      {"version 1\nm.3dmap\n0 0 0 3 2 1 1e999 1\n", "optimal length \"1e999\""},
+      {"version 1\nm.3dmap\n0 0 0 3 2 1 nan 1\n", "optimal length \"nan\""},
+      {"version 1\nm.3dmap\n0 0 0 3 2 1 4 -1\n", "heuristic ratio \"-1\""},
+      {"version 1\nm.3dmap\n0 0 0 3 2 1 4 inf\n", "heuristic ratio \"inf\""},
+  };
+  mpso_test::check_refusals(refused, [](const char* text) { return rows_error(text); });
 }
 
 TEST_CASE("Moving AI A1: map extent, voxel count and the first scenario row") {

@@ -17,6 +17,7 @@
 #include "mpso_host/scenario.hpp"
 #include "mpso_host/worldgen.hpp"
 #include "support/grid_compare.hpp"
+#include "support/refusals.hpp"
 
 namespace {
 
@@ -52,7 +53,7 @@ std::string ot_of(const octomap::OcTree& t) {
 
 using Grid = mpso::OccupancyGrid<64, 64, 64>;
 
-bool mentions(const std::string& message, const std::string& word) { return message.find(word) != std::string::npos; }
+using mpso_test::mentions;
 
 // Parses and checks that the error, if any, is one line and OctoMap said nothing.
 std::string parse(const std::string& bytes, const mpso_host::OctomapOptions& opt, mpso_host::Scenario& out) {

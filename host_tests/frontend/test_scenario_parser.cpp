@@ -8,6 +8,7 @@
 
 #include "mpso/occupancy_grid.hpp"
 #include "mpso_host/scenario.hpp"
+#include "support/refusals.hpp"
 
 namespace {
 
@@ -20,7 +21,7 @@ std::string error_of(const std::string& text) {
   return mpso_host::parse_scenario_json(text, s);
 }
 
-bool mentions(const std::string& message, const std::string& word) { return message.find(word) != std::string::npos; }
+using mpso_test::mentions;
 
 }  // namespace
 

@@ -123,12 +123,18 @@ const char* const kConvertFooter =
     "Exit status: 0 written, 1 the output could not be written (nothing written), 2 bad input or not\n"
     "enough memory for it (nothing written).\n";
 
-// Help and version: the text to print, or the parse error.
-std::string run_parse(CLI::App& app, int argc, char** argv, const char* positional, std::string& print, bool& stop) {
+// The map options added (the last options of both tools), the command line
+// parsed and the map options read: "" or what is wrong. `stop`: the parse
+// ended in help or version (its text in `print`) or in an error.
+std::string parse_with_map_options(CLI::App& app, int argc, char** argv, const char* positional, std::string& print,
+                                   MapOptions& map, bool& stop) {
+  MapTexts texts;
+  add_map_options(app, map, texts);
   const cli::Parsed p = cli::parse(app, argc, argv, positional);
-  stop = p.stop;
+  stop = p.stop || p.exit_code != 0;
   if (p.stop && p.exit_code == 0) print = p.text;
-  return p.exit_code == 0 ? std::string() : p.text;
+  if (stop) return p.exit_code == 0 ? std::string() : p.text;
+  return finish_map_options(map, texts);
 }
 
 }  // namespace
@@ -151,19 +157,13 @@ std::string parse_cli(int argc, char** argv, CliOptions& out) {
       ->check(OneOf(preset_names(), "preset"))
       ->capture_default_str()
       ->group(planner);
-  app.add_option("--particles", out.particles, "swarm size (default: the preset's; at most the build's capacity)")
-      ->type_name("N")
-      ->transform(Integer(1, 65535))
-      ->group(planner);
-  app.add_option("--waypoints", out.waypoints,
-                 "intermediate waypoints (default: the preset's; a guide route may raise it)")
-      ->type_name("N")
-      ->transform(Integer(1, 65535))
-      ->group(planner);
-  app.add_option("--max-iterations", out.max_iterations, "iteration limit (default: the preset's)")
-      ->type_name("N")
-      ->transform(Integer(1, 65535))
-      ->group(planner);
+  // A count 1..65535 of the planner's, -1 when not given (the preset's).
+  const auto count = [&app, planner](const char* name, long& field, const char* help) {
+    app.add_option(name, field, help)->type_name("N")->transform(Integer(1, 65535))->group(planner);
+  };
+  count("--particles", out.particles, "swarm size (default: the preset's; at most the build's capacity)");
+  count("--waypoints", out.waypoints, "intermediate waypoints (default: the preset's; a guide route may raise it)");
+  count("--max-iterations", out.max_iterations, "iteration limit (default: the preset's)");
 
   const char* constraints = "Clearance and flight limits";
   app.add_option("--clearance", out.clearance, "clearance in cells (Chebyshev), 0 = none")
@@ -231,13 +231,9 @@ std::string parse_cli(int argc, char** argv, CliOptions& out) {
       ->group(output);
   app.add_flag("--land", out.land, "mission: land at the goal last")->disable_flag_override()->group(output);
 
-  MapTexts map_texts;
-  add_map_options(app, out.map, map_texts);
-
   bool stop = false;
-  std::string e = run_parse(app, argc, argv, "scenario file", out.print, stop);
-  if (stop) return e;
-  if (!(e = finish_map_options(out.map, map_texts)).empty()) return e;
+  std::string e = parse_with_map_options(app, argc, argv, "scenario file", out.print, out.map, stop);
+  if (stop || !e.empty()) return e;
   out.clear_obstacles = clearance_from.find("obstacles") != std::string::npos;
   out.clear_ground = clearance_from.find("ground") != std::string::npos;
   out.clear_faces = clearance_from.find("faces") != std::string::npos;
@@ -274,13 +270,9 @@ std::string parse_convert_cli(int argc, char** argv, ConvertOptions& out) {
       app.add_option("--resolution", out.resolution, "metres per voxel of a .bt output (default: the cell size)")
           ->type_name("R")
           ->transform(Real(0.0, 1e6, "metres"));
-  MapTexts map_texts;
-  add_map_options(app, out.map, map_texts);
-
   bool stop = false;
-  std::string e = run_parse(app, argc, argv, "input file", out.print, stop);
-  if (stop) return e;
-  if (!(e = finish_map_options(out.map, map_texts)).empty()) return e;
+  std::string e = parse_with_map_options(app, argc, argv, "input file", out.print, out.map, stop);
+  if (stop || !e.empty()) return e;
   if (resolution->count() > 0 && !(out.resolution > 0.0)) return "--resolution: the resolution must be above 0 metres";
   if (out.map.path.empty()) return "no input file given (see --help)";
   if (out.output.empty()) return "no output file given: -o NAME.json or -o NAME.bt (see --help)";

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <functional>
 #include <new>
 #include <string>
 #include <utility>
@@ -111,19 +112,25 @@ bool find_bad_part(const std::string& text, const Ok& ok, std::string& bad) {
   }
 }
 
+// A validator of `check` (which returns "" or what is wrong with the text,
+// and may rewrite it), with no description or name for the help.
+CLI::Validator checking(std::function<std::string(std::string&)> check) {
+  return CLI::Validator(std::move(check), "", "");
+}
+
 }  // namespace
 
-Integer::Integer(long long lo, long long hi) {
-  func_ = [lo, hi](std::string& text) {
+CLI::Validator Integer(long long lo, long long hi) {
+  return checking([lo, hi](std::string& text) {
     long long v = 0;
     if (!parse_integer(text, lo, hi, v)) return in_quotes(text) + " is not an integer in " + range_text(lo, hi);
     text = std::to_string(v);
     return std::string();
-  };
+  });
 }
 
-Real::Real(double lo, double hi, const std::string& unit) {
-  func_ = [lo, hi, unit](std::string& text) {
+CLI::Validator Real(double lo, double hi, const std::string& unit) {
+  return checking([lo, hi, unit](std::string& text) {
     double v = 0.0;
     if (!parse_real(text, v)) return in_quotes(text) + " is not a number" + (unit.empty() ? "" : " of " + unit);
     if (!(v >= lo && v <= hi)) {
@@ -134,19 +141,19 @@ Real::Real(double lo, double hi, const std::string& unit) {
     (void)std::snprintf(buf, sizeof buf, "%a", v);  // 48 bytes hold any double's %a
     text = buf;
     return std::string();
-  };
+  });
 }
 
-Reals::Reals(int n, const std::string& what) {
-  func_ = [n, what](std::string& text) {
+CLI::Validator Reals(int n, const std::string& what) {
+  return checking([n, what](std::string& text) {
     std::vector<double> v(static_cast<std::size_t>(n));
     if (!parse_reals(text, n, v.data())) return in_quotes(text) + " is not " + what;
     return std::string();
-  };
+  });
 }
 
-IntegerList::IntegerList(long long lo, long long hi) {
-  func_ = [lo, hi](std::string& text) {
+CLI::Validator IntegerList(long long lo, long long hi) {
+  return checking([lo, hi](std::string& text) {
     std::string bad;
     long long v = 0;
     if (!find_bad_part(
@@ -154,11 +161,11 @@ IntegerList::IntegerList(long long lo, long long hi) {
       return std::string();
     }
     return in_quotes(bad) + " is not an integer in " + range_text(lo, hi) + " (a list: 25,64,128)";
-  };
+  });
 }
 
-RealList::RealList(double lo, double hi, const std::string& unit) {
-  func_ = [lo, hi, unit](std::string& text) {
+CLI::Validator RealList(double lo, double hi, const std::string& unit) {
+  return checking([lo, hi, unit](std::string& text) {
     std::string bad;
     const auto ok = [lo, hi](const std::string& part) {
       double v = 0.0;
@@ -167,7 +174,7 @@ RealList::RealList(double lo, double hi, const std::string& unit) {
     if (!find_bad_part(text, ok, bad)) return std::string();
     return in_quotes(bad) + " is not a number of " + unit + " in [" + number_text(lo) + ", " + number_text(hi) +
            "] (a list: 1,10,100)";
-  };
+  });
 }
 
 std::vector<long long> integer_list(const std::string& text) {
@@ -200,17 +207,17 @@ std::vector<double> real_list(const std::string& text) {
   return v;
 }
 
-OneOf::OneOf(std::vector<std::string> words, const std::string& what) {
-  func_ = [words = std::move(words), what](std::string& text) {
+CLI::Validator OneOf(std::vector<std::string> words, const std::string& what) {
+  return checking([words = std::move(words), what](std::string& text) {
     for (const std::string& w : words) {
       if (w == text) return std::string();
     }
     return "unknown " + what + " " + in_quotes(text) + " (" + join(words) + ")";
-  };
+  });
 }
 
-WordList::WordList(std::vector<std::string> words) {
-  func_ = [words = std::move(words)](std::string& text) {
+CLI::Validator WordList(std::vector<std::string> words) {
+  return checking([words = std::move(words)](std::string& text) {
     std::string bad;
     const auto known = [&words](const std::string& part) {
       for (const std::string& w : words) {
@@ -220,15 +227,15 @@ WordList::WordList(std::vector<std::string> words) {
     };
     if (!find_bad_part(text, known, bad)) return std::string();
     return in_quotes(bad) + " is none of " + join(words);
-  };
+  });
 }
 
-FileName::FileName() {
-  func_ = [](std::string& text) {
+CLI::Validator FileName() {
+  return checking([](std::string& text) {
     if (text.empty()) return std::string("needs a file name");
     if (text[0] == '-') return in_quotes(text) + " is not a file name (one that begins with '-': ./" + visible(text) + ")";
     return std::string();
-  };
+  });
 }
 
 namespace {

@@ -50,61 +50,40 @@ std::string number_text(double v);
 // "a, b, c".
 std::string join(const std::vector<std::string>& words);
 
+// The validators of the tools' options (named as what they accept), each
+// with its message for a bad value.
+//
 // An integer in [lo, hi]; the text is rewritten in canonical decimal.
-class Integer : public CLI::Validator {
- public:
-  Integer(long long lo, long long hi);
-};
+CLI::Validator Integer(long long lo, long long hi);
 
 // A finite decimal number in [lo, hi] (`unit` names it in messages:
 // "degrees", or ""); the text is rewritten as a hex float, which CLI11's
 // strtold reads exactly.
-class Real : public CLI::Validator {
- public:
-  Real(double lo, double hi, const std::string& unit);
-};
+CLI::Validator Real(double lo, double hi, const std::string& unit);
 
 // Exactly n comma-separated finite numbers; `what` describes them ("X,Y,Z (three numbers, metres)").
-class Reals : public CLI::Validator {
- public:
-  Reals(int n, const std::string& what);
-};
+CLI::Validator Reals(int n, const std::string& what);
 
 // A comma-separated list of integers, each in [lo, hi], at least one.
-class IntegerList : public CLI::Validator {
- public:
-  IntegerList(long long lo, long long hi);
-};
+CLI::Validator IntegerList(long long lo, long long hi);
 
 // A comma-separated list of finite numbers, each in [lo, hi], at least one.
-class RealList : public CLI::Validator {
- public:
-  RealList(double lo, double hi, const std::string& unit);
-};
+CLI::Validator RealList(double lo, double hi, const std::string& unit);
 
 // The numbers of a list the validators above accepted.
 std::vector<long long> integer_list(const std::string& text);
 std::vector<double> real_list(const std::string& text);
 
 // One of a few words.
-class OneOf : public CLI::Validator {
- public:
-  OneOf(std::vector<std::string> words, const std::string& what);
-};
+CLI::Validator OneOf(std::vector<std::string> words, const std::string& what);
 
 // A comma-separated list of words from `words`, at least one.
-class WordList : public CLI::Validator {
- public:
-  explicit WordList(std::vector<std::string> words);
-};
+CLI::Validator WordList(std::vector<std::string> words);
 
 // A file name that is not empty and does not begin with '-': "--svg --json"
 // must not write a file named "--json", and "--svg -" would suggest standard
 // output, which --svg does not write (a file named so: ./-name).
-class FileName : public CLI::Validator {
- public:
-  FileName();
-};
+CLI::Validator FileName();
 
 // How a parse ended: go on, or stop with `exit_code` after printing `text`
 // (stdout for --help and --version, else one line of error).

@@ -49,6 +49,26 @@ GeographicLib::LocalCartesian make_local(const Frame& f) {
 
 std::string failed(const std::exception& ex) { return std::string("geodesy failed: ") + ex.what(); }
 
+// Every point of `from` through `convert(point, result)`, which returns ""
+// or what is wrong with the point. All or nothing into `to`.
+template <class Point, class Convert>
+std::string each_point(const std::vector<Point>& from, std::vector<Vec3>& to, const Convert& convert) {
+  try {
+    std::vector<Vec3> out;
+    out.reserve(from.size());
+    for (const Point& p : from) {
+      Vec3 q{};
+      const std::string e = convert(p, q);
+      if (!e.empty()) return e;
+      out.push_back(q);
+    }
+    to = std::move(out);
+    return "";
+  } catch (const std::exception& ex) {
+    return failed(ex);
+  }
+}
+
 // Every point of `from` through `convert(lc, point, result)` on the frame's
 // local Cartesian system; `convert` returns "" or what is wrong with the
 // point. All or nothing into `to`.
@@ -56,19 +76,10 @@ template <class Convert>
 std::string through_local(const Frame& f, const std::vector<Vec3>& from, std::vector<Vec3>& to,
                           const Convert& convert) {
   try {
-    std::string e = need_geodetic(f);
+    const std::string e = need_geodetic(f);
     if (!e.empty()) return e;
     const GeographicLib::LocalCartesian lc = make_local(f);
-    std::vector<Vec3> out;
-    out.reserve(from.size());
-    for (const Vec3& p : from) {
-      Vec3 q{};
-      e = convert(lc, p, q);
-      if (!e.empty()) return e;
-      out.push_back(q);
-    }
-    to = std::move(out);
-    return "";
+    return each_point(from, to, [&lc, &convert](const Vec3& p, Vec3& q) { return convert(lc, p, q); });
   } catch (const std::exception& ex) {
     return failed(ex);
   }
@@ -107,50 +118,41 @@ std::string validate_frame(const Frame& f) {
   return "";
 }
 
-std::string cells_to_enu(const Frame& f, const Vec3& cells, Vec3& enu_m) {
+namespace {
+
+// The affine map between cells and metres, one axis at a time through
+// `axis(k, value)`, with the checks both directions make: metres in the
+// frame, a finite input (else `bad_input`), a finite result (else
+// `overflow`).
+template <class Axis>
+std::string cells_and_metres(const Frame& f, const Vec3& in, Vec3& result, const char* bad_input, const char* overflow,
+                             const Axis& axis) {
   std::string e = need_metres(f);
   if (!e.empty()) return e;
-  if (!finite3(cells)) return "a cell coordinate is not finite";
+  if (!finite3(in)) return bad_input;
   Vec3 out{};
-  for (int i = 0; i < 3; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    out[k] = f.map_offset_m[i] + cells[k] * f.cell_size;
-  }
-  if (!finite3(out)) return "a point in metres overflows";
-  enu_m = out;
+  for (std::size_t k = 0; k < 3; ++k) out[k] = axis(k, in[k]);
+  if (!finite3(out)) return overflow;
+  result = out;
   return "";
+}
+
+}  // namespace
+
+std::string cells_to_enu(const Frame& f, const Vec3& cells, Vec3& enu_m) {
+  return cells_and_metres(f, cells, enu_m, "a cell coordinate is not finite", "a point in metres overflows",
+                          [&f](std::size_t k, double v) { return f.map_offset_m[k] + v * f.cell_size; });
 }
 
 std::string enu_to_cells(const Frame& f, const Vec3& enu_m, Vec3& cells) {
-  std::string e = need_metres(f);
-  if (!e.empty()) return e;
-  if (!finite3(enu_m)) return "a point in metres is not finite";
-  Vec3 out{};
-  for (int i = 0; i < 3; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    out[k] = (enu_m[k] - f.map_offset_m[i]) / f.cell_size;
-  }
-  if (!finite3(out)) return "a point in cells overflows";
-  cells = out;
-  return "";
+  return cells_and_metres(f, enu_m, cells, "a point in metres is not finite", "a point in cells overflows",
+                          [&f](std::size_t k, double v) { return (v - f.map_offset_m[k]) / f.cell_size; });
 }
 
 std::string cells_to_enu(const Frame& f, const std::vector<std::array<float, 3>>& cells, std::vector<Vec3>& enu_m) {
-  try {
-    std::vector<Vec3> out;
-    out.reserve(cells.size());
-    for (const auto& c : cells) {
-      Vec3 m{};
-      std::string e = cells_to_enu(
-          f, Vec3{static_cast<double>(c[0]), static_cast<double>(c[1]), static_cast<double>(c[2])}, m);
-      if (!e.empty()) return e;
-      out.push_back(m);
-    }
-    enu_m = std::move(out);
-    return "";
-  } catch (const std::exception& ex) {
-    return failed(ex);
-  }
+  return each_point(cells, enu_m, [&f](const std::array<float, 3>& c, Vec3& m) {
+    return cells_to_enu(f, Vec3{static_cast<double>(c[0]), static_cast<double>(c[1]), static_cast<double>(c[2])}, m);
+  });
 }
 
 std::string enu_to_geodetic(const Frame& f, const std::vector<Vec3>& enu_m, std::vector<Vec3>& lla) {
