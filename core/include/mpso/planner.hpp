@@ -397,6 +397,8 @@ class Planner {
   bool pick_replan_candidate();
   Waypoints& spare(int k);
   void adopt_retraced();
+  bool retraced_is_shorter() const;
+  static constexpr float kClearlyShorter = 0.90F;  // retraced / path ahead, both as they are
   int retraced_into(Waypoints& out);
   void evaluate_ahead(const Vec3* path, int count);
   Status refuse(Status why);
@@ -408,7 +410,7 @@ class Planner {
   // The error factor's window: a replan's refinement starts from a path
   // refined once already, so it stops after kReplanStall iterations without
   // progress (or the params' window, when shorter).
-  static constexpr std::uint16_t kReplanStall = 5;
+  static constexpr std::uint16_t kReplanStall = 3;
   // Waypoints refined on either side of a detour: a cold plan refines the
   // whole path, and a replan that refined less measured longer.
   static constexpr int kDetourMargin = 64;

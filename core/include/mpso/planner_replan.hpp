@@ -93,7 +93,8 @@ inline bool Planner<Grid, MaxParticles, MaxWaypoints>::keep_or_detour() {
   for (int i = 0; i < ahead_count_; ++i) path[i] = ahead_point(i);
   const Grid& grid = eval_.grid();
   if (gbest_cost_.feasible()) {
-    begin_refining();
+    if (retraced_is_shorter()) adopt_retraced();
+    else begin_refining();
     return true;
   }
   const int cut = blocked_segment(grid, path, ahead_count_);
@@ -184,6 +185,14 @@ inline bool Planner<Grid, MaxParticles, MaxWaypoints>::pick_replan_candidate() {
   return true;
 }
 
+// The retraced route, as it is, is clearly shorter than the path ahead as
+// it is (kept or spliced; kClearlyShorter): only the retraced route is
+// refined, as the refinement rarely makes up that much.
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline bool Planner<Grid, MaxParticles, MaxWaypoints>::retraced_is_shorter() const {
+  return have_retraced_ && (!gbest_cost_.feasible() || retraced_cost_.length < kClearlyShorter * gbest_cost_.length);
+}
+
 // A replan's particle storage, unused while it refines (two particles or more).
 template <class Grid, int MaxParticles, int MaxWaypoints>
 inline auto Planner<Grid, MaxParticles, MaxWaypoints>::spare(int k) -> Waypoints& {
@@ -247,7 +256,8 @@ inline void Planner<Grid, MaxParticles, MaxWaypoints>::finish_detour() {
   } else {
     ++evaluations_;
     gbest_cost_ = eval_.evaluate(gbest_);
-    refine_detour();
+    if (retraced_is_shorter()) adopt_retraced();
+    else refine_detour();
   }
 }
 
