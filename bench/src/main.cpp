@@ -21,7 +21,7 @@
 #include "families.hpp"
 #include "mpso_host/capacities.hpp"
 #include "runners.hpp"
-#include "visible_text.hpp"
+#include "mpso_host/visible_text.hpp"
 #if MPSO_BENCH_HAVE_OMPL
 #include "ompl_runner.hpp"
 #endif

@@ -19,7 +19,6 @@ add_library(mpso_host_io STATIC
   src/flight_profile.cpp)
 add_library(mpso::host_io ALIAS mpso_host_io)
 target_include_directories(mpso_host_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_include_directories(mpso_host_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)  # visible_text.hpp
 target_compile_features(mpso_host_io PUBLIC cxx_std_17)
 target_link_libraries(mpso_host_io PUBLIC mpso::scenario mpso::core nlohmann_json::nlohmann_json PRIVATE mpso::warnings)
 

@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "visible_text.hpp"
+#include "mpso_host/visible_text.hpp"
 
 namespace mpso_host::cli {
 

@@ -25,7 +25,7 @@
 #include "mpso_host/scenario.hpp"
 #include "mpso_host/svg.hpp"
 #include "plan_run.hpp"
-#include "visible_text.hpp"
+#include "mpso_host/visible_text.hpp"
 
 namespace {
 

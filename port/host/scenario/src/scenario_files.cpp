@@ -25,6 +25,7 @@
 #include "mpso_host/capacities.hpp"
 #include "mpso_host/octomap.hpp"
 #include "mpso_host/scenario.hpp"
+#include "mpso_host/visible_text.hpp"
 
 namespace mpso_host {
 namespace {
@@ -79,22 +80,11 @@ class Lines {
   long long number_ = 0;
 };
 
-// A field as text for a message: at most 40 characters, anything but
-// printable ASCII as \xNN, so that the message stays one clean line.
+// A field as text for a message, in quotes: its first 40 bytes (then "..."),
+// escaped as every message of the tools is (visible_text.hpp).
 std::string shown(std::string_view field) {
-  std::string o = "\"";
-  for (std::size_t i = 0; i < field.size() && i < 40; ++i) {
-    const auto c = static_cast<unsigned char>(field[i]);
-    if (c >= 0x20U && c < 0x7FU && c != '"' && c != '\\') {
-      o += static_cast<char>(c);
-    } else {
-      static const char kHex[] = "0123456789abcdef";
-      o += "\\x";
-      o += kHex[c >> 4U];
-      o += kHex[c & 15U];
-    }
-  }
-  return o + (field.size() > 40 ? "...\"" : "\"");
+  const bool cut = field.size() > 40;
+  return "\"" + visible(std::string(field.substr(0, 40))) + (cut ? "...\"" : "\"");
 }
 
 // An integer in [lo, hi], the whole field; "" or what is wrong with it.

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "visible_text.hpp"
+#include "mpso_host/visible_text.hpp"
 
 namespace mpso_host::svg {
 
