@@ -265,8 +265,7 @@ def main():
         md.append("MPSO at a budget is the best feasible gbest of a traced run at that wall time (one evaluation per "
                   "step, timing each improvement); it may have stopped earlier by itself. Mean and worst length / Theta* "
                   "are over the worlds that planner solved within the budget.\n")
-        md.append("| family | budget ms | " + " | ".join(["mpso-tuned", "mpso-paper"] + OMPL) + " |")
-        md.append("|---|---|" + "---|" * (2 + len(OMPL)))
+        table_head(md, ["family", "budget ms", "mpso-tuned", "mpso-paper"] + OMPL)
         eq = defaultdict(list)
         for r in runs:
             if float(r["budget_ms"]) > 0:
@@ -295,8 +294,7 @@ def main():
             md.append("Reference per world: the shortest path any OMPL planner of that kind returned at the %g ms budget. "
                       "Cells: worlds with such a path, MPSO reached it, within %g ms (10x sooner), median time ms.\n"
                       % (top_budget, top_budget / 10))
-            md.append("| family | preset | " + " | ".join(label for label, _, _ in refs) + " |")
-            md.append("|---|---|" + "---|" * len(refs))
+            table_head(md, ["family", "preset"] + [label for label, _, _ in refs])
             ag = defaultdict(list)
             for r in anytime:
                 ag[(group_key(r), r["planner"])].append(r)
@@ -389,8 +387,7 @@ def main():
         md.append("Measured as VmHWM after the run minus VmRSS before it (peak reset through /proc/self/clear_refs), "
                   "minus the growth of an empty child. The grid itself is loaded before the fork and not counted; "
                   "the core planner's static footprint is in the last column.\n")
-        md.append("| family | edge | planner | peak RSS growth | static footprint |")
-        md.append("|---|---|---|---|---|")
+        table_head(md, ["family", "edge", "planner", "peak RSS growth", "static footprint"])
         for m in memory:
             if m["family"] == "scaling":
                 continue
