@@ -185,7 +185,9 @@ TEST_CASE("replan after the map changed") {
     CHECK(mpso::check_reachable(g_grid, from, kGoal, mpso_test::g_suite_reach) == mpso::Status::kUnreachable);
   }
 
-  SUBCASE("a held wave traced from another cell gives the route a new wave gives there; on a changed map a free one or none") {
+  // A held wave traced from another cell gives the route a new wave gives
+  // there; on a changed map, a free route or none.
+  SUBCASE("a held wave, retraced") {
     using Seeder = mpso::GuideSeeder<Grid, Planner::kMaxWaypoints>;
     load_world();
     const mpso::Cell c{8, 8, 12};  // nearer the goal than the start: the wave to the start labelled it
@@ -222,7 +224,9 @@ TEST_CASE("replan after the map changed") {
     if (m >= 0) CHECK(mpso::segment_free(g_grid, last, mpso::cell_centre(kGoal)));
   }
 
-  SUBCASE("a vehicle blown off its path: the held wave's route from there competes with the way back, rerouted where shorter") {
+  // The held wave's route from the vehicle competes with the way back onto
+  // the path, and is flown where it is shorter.
+  SUBCASE("a vehicle blown off its path") {
     const mpso::Params params = mpso::tuned_preset();
     int rerouted = 0;
     for (int f = 0; f < 8; ++f) {  // 3 cells off, towards each corner
