@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Where the planner's instructions go on a Cortex-M target (default cortex-m4f):
-#   bench/qemu/profile.sh [preset-name] [paper|tuned|tuned-scratch]
+#   bench/qemu/profile.sh [preset-name] [paper|tuned|tuned-scratch|tuned-replan]
 # (default tuned-scratch: the tuned preset with the guide scratch lent; tuned
 # is the swarm alone). Builds in ${MPSO_BENCH_BUILD_ROOT:-build}/<preset>.
 # Samples the PC every 1,000 retired instructions (qemu -icount shift=0) over one
