@@ -39,7 +39,13 @@ struct Reference {
     return true;
   }
 
-  int distance(const G& g, const mpso::Cell& from, const mpso::Cell& to, bool all_moves) {
+  // With a `region`, only its cells are entered (a move's box may leave it).
+  int distance(const G& g, const mpso::Cell& from, const mpso::Cell& to, bool all_moves,
+               const mpso::CellBox* region = nullptr) {
+    const auto inside = [region](const mpso::Cell& c) {
+      return region == nullptr || (c.x >= region->min.x && c.x <= region->max.x && c.y >= region->min.y &&
+                                   c.y <= region->max.y && c.z >= region->min.z && c.z <= region->max.z);
+    };
     for (std::int16_t& d : dist) d = -1;
     int head = 0, tail = 0;
     dist[at(from.x, from.y, from.z)] = 0;
@@ -52,6 +58,7 @@ struct Reference {
           for (int dx = -1; dx <= 1; ++dx) {
             const int axes = (dx != 0 ? 1 : 0) + (dy != 0 ? 1 : 0) + (dz != 0 ? 1 : 0);
             if (axes == 0 || (!all_moves && axes > 1) || !move_free(g, c, dx, dy, dz)) continue;
+            if (!inside(mpso::Cell{c.x + dx, c.y + dy, c.z + dz})) continue;
             const int j = at(c.x + dx, c.y + dy, c.z + dz);
             if (dist[j] >= 0) continue;
             dist[j] = static_cast<std::int16_t>(dist[i] + 1);
@@ -130,24 +137,49 @@ Reference<WideGrid, kWideEx, kWideEy, kWideEz> g_wide_reference;
 // against the reference BFS: the start reached exactly when the reference
 // reaches it, in as many layers as its distance. The reference's distance,
 // -1 when it does not reach the start.
+// With a `region` (holding the goal), the same bounded to it: no cell
+// outside it labelled, the distances of a BFS kept in it.
 template <class G, class Ref>
 int wave_against_reference(mpso::GuideWave<G>& wave, const G& grid, mpso::GuideScratch<G>& scratch, Ref& ref,
-                           const mpso::Cell& start, const mpso::Cell& goal, int kind) {
+                           const mpso::Cell& start, const mpso::Cell& goal, int kind,
+                           const mpso::CellBox* region = nullptr) {
   const bool all = kind == 1;
-  const int expected = ref.distance(grid, goal, start, all);
-  wave.begin(grid, goal, scratch, all ? mpso::GuideMoves::kAll : mpso::GuideMoves::kFaces);
+  const int expected = ref.distance(grid, goal, start, all, region);
+  wave.begin(grid, goal, scratch, all ? mpso::GuideMoves::kAll : mpso::GuideMoves::kFaces, region);
   grow_to_end(wave, grid, start);
   REQUIRE(wave.reached_start() == (expected >= 0));
   if (expected >= 0) CHECK(wave.layers() == static_cast<std::uint32_t>(expected));
+  if (region != nullptr) {
+    const mpso::Cell e = grid.extent();
+    int outside = 0;
+    for (int z = 0; z < e.z; ++z)
+      for (int y = 0; y < e.y; ++y)
+        for (int x = 0; x < e.x; ++x) {
+          const std::size_t i = G::Plane::bit_index(x, y, z);
+          const bool in = x >= region->min.x && x <= region->max.x && y >= region->min.y && y <= region->max.y &&
+                          z >= region->min.z && z <= region->max.z;
+          if (!in && (scratch.low.get(i) || scratch.high.get(i))) ++outside;
+        }
+    CHECK(outside == 0);
+  }
   return expected;
+}
+
+// A box around `c` reaching 1 to 4 cells out on each side (clipped by the wave).
+mpso::CellBox random_region(mpso::Xorshift32& rng, const mpso::Cell& c) {
+  const auto reach = [&rng]() { return 1 + static_cast<int>(rng.below(4U)); };
+  const int x0 = c.x - reach(), y0 = c.y - reach(), z0 = c.z - reach();
+  const int x1 = c.x + reach(), y1 = c.y + reach(), z1 = c.z + reach();
+  return mpso::CellBox{{x0, y0, z0}, {x1, y1, z1}};
 }
 
 }  // namespace
 
-TEST_CASE("guide wave: distances and reachability match a plain BFS, both kinds of move") {
+TEST_CASE("guide wave: distances and reachability match a plain BFS, both kinds of move, in a region or not") {
   mpso::Xorshift32 rng(2026U);
+  mpso::Xorshift32 region_rng(7U);
   mpso::GuideWave<Grid> wave;
-  int reached = 0, unreached = 0, differ = 0;
+  int reached = 0, unreached = 0, differ = 0, bounded_short = 0;
   for (int trial = 0; trial < 60; ++trial) {
     const auto [start, goal] = random_trial(g_grid, rng, trial % 3 == 0 ? 0.68F : 0.25F);
     int by_kind[2] = {0, 0};
@@ -155,6 +187,10 @@ TEST_CASE("guide wave: distances and reachability match a plain BFS, both kinds 
       CAPTURE(trial);
       CAPTURE(kind);
       by_kind[kind] = wave_against_reference(wave, g_grid, g_scratch, g_reference, start, goal, kind);
+      // Bounded to a box around the goal (its own generator: the worlds stay as they were).
+      const mpso::CellBox region = random_region(region_rng, goal);
+      const int bounded = wave_against_reference(wave, g_grid, g_scratch, g_reference, start, goal, kind, &region);
+      bounded_short += bounded >= 0 && by_kind[kind] >= 0 && bounded == by_kind[kind] ? 0 : 1;
     }
     // A box-free diagonal move has a face route through its box: same cells reachable.
     CHECK((by_kind[0] >= 0) == (by_kind[1] >= 0));
@@ -166,10 +202,12 @@ TEST_CASE("guide wave: distances and reachability match a plain BFS, both kinds 
       ++unreached;
     }
   }
-  // The worlds must cover both outcomes, and diagonal moves must matter.
+  // The worlds must cover both outcomes, and diagonal moves must matter, and
+  // a region must matter (no route in it, or a longer one) on some trials.
   CHECK(reached > 10);
   CHECK(unreached > 3);
   CHECK(differ > 10);
+  CHECK(bounded_short > 10);
 }
 
 TEST_CASE("guide wave on rows of three words: distances match a plain BFS, both kinds of move") {

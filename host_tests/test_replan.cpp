@@ -136,6 +136,23 @@ TEST_CASE("replan after the map changed") {
     check_valid_near_cold(from, params, 1.10F);
   }
 
+  // A wall across the path with a gap far from the cut: the detour's wave
+  // finds no route near the cut's ends, then finds the gap over the grid.
+  SUBCASE("a wall, a far gap") {
+    const mpso::Params params = mpso::tuned_preset();
+    const mpso::Cell from = plan_and_fly(params);
+    const mpso::Cell c = mpso::cell_at(point_at(g_planner, 0.55F));
+    REQUIRE(c.x > from.x + 1);
+    g_grid.fill_box(mpso::CellBox{{c.x, 0, 0}, {c.x, 15, 15}});
+    g_grid.fill_box(mpso::CellBox{{c.x, 0, 14}, {c.x, 1, 15}}, false);  // the gap, a corner of the wall
+    overwrite_wave();  // no retraced route: the detour alone
+    REQUIRE(g_planner.replan(g_grid, from, 2U) == mpso::Status::kOk);
+    CHECK(g_planner.replan_kind() == Planner::Replan::kRepaired);
+    const mpso_test::Checked v = mpso_test::check_planner_path(g_grid, g_planner, from, kGoal);
+    CAPTURE(v.why);
+    CHECK(v.valid);
+  }
+
   SUBCASE("stepped or in one call, the same bits") {
     const mpso::Params params = mpso::tuned_preset();
     const mpso::Cell from = plan_and_fly(params);

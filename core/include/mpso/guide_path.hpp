@@ -130,12 +130,24 @@ class GuideWave {
   static constexpr int kTop = Plane::kWordBits - 1;
 
  public:
-  // Starts the wave at `goal`. The scratch is cleared.
-  void begin(const Grid& grid, const Cell& goal, GuideScratch<Grid>& scratch, GuideMoves moves = GuideMoves::kFaces) {
+  // Starts the wave at `goal`. The scratch is cleared. With a `region`
+  // (clipped to the extent, holding the goal), only its cells are labelled:
+  // a wave that stops growing there proves nothing outside it.
+  void begin(const Grid& grid, const Cell& goal, GuideScratch<Grid>& scratch, GuideMoves moves = GuideMoves::kFaces,
+             const CellBox* region = nullptr) {
     grid_ = &grid;
     s_ = &scratch;
     moves_ = moves;
     extent_ = grid.extent();
+    lo_ = Cell{0, 0, 0};
+    hi_ = Cell{extent_.x - 1, extent_.y - 1, extent_.z - 1};
+    bounded_ = region != nullptr;
+    if (bounded_) {
+      lo_ = Cell{region->min.x > 0 ? region->min.x : 0, region->min.y > 0 ? region->min.y : 0,
+                 region->min.z > 0 ? region->min.z : 0};
+      hi_ = Cell{region->max.x < hi_.x ? region->max.x : hi_.x, region->max.y < hi_.y ? region->max.y : hi_.y,
+                 region->max.z < hi_.z ? region->max.z : hi_.z};
+    }
     s_->low.clear();
     s_->high.clear();
     for (std::size_t i = 0; i < kMarkWords; ++i) {
@@ -145,8 +157,11 @@ class GuideWave {
     const std::size_t g = Plane::bit_index(goal.x, goal.y, goal.z);
     set_label(g, 1);
     active_count_ = 0;
-    last_word_ = (extent_.x - 1) / Plane::kWordBits;
-    last_mask_ = Plane::row_mask(last_word_, extent_.x);
+    first_word_ = lo_.x / Plane::kWordBits;
+    last_word_ = hi_.x / Plane::kWordBits;
+    last_mask_ = Plane::row_mask(last_word_, hi_.x + 1);
+    first_mask_ = ~Plane::row_mask(first_word_, lo_.x) & (first_word_ == last_word_ ? last_mask_ : ~Word{0});
+    span_ = Cell{last_word_ - first_word_, hi_.y - lo_.y, hi_.z - lo_.z};
     mark_active(g / Plane::kWordBits);
     layer_ = 0;
     work_ = 0;
@@ -183,12 +198,20 @@ class GuideWave {
         const int w = static_cast<int>(i % kWords);
         const int y = static_cast<int>((i / kWords) % static_cast<std::size_t>(Grid::kCapacityY));
         const int z = static_cast<int>(i / (static_cast<std::size_t>(kWords) * Grid::kCapacityY));
-        // A row of the capacity outside the extent, or a word of a row past
-        // the extent's last one (its cells read as free: they must stay unlabelled).
-        if (y >= extent_.y || z >= extent_.z || w > last_word_) continue;
+        // A row of the capacity outside the extent (or the region), or a word
+        // of a row past its last one (cells past the extent read as free:
+        // they must stay unlabelled).
+        Word window = ~Word{0};
+        if (!bounded_) {
+          if (y >= extent_.y || z >= extent_.z || w > last_word_) continue;
+          if (w == last_word_) window = last_mask_;
+        } else {
+          if (outside(y - lo_.y, span_.y) || outside(z - lo_.z, span_.z) || outside(w - first_word_, span_.x)) continue;
+          window = w == first_word_ ? first_mask_ : w == last_word_ ? last_mask_ : ~Word{0};
+        }
         // A word with no free, unreached cell left cannot change: most words
         // behind the front are such.
-        const Word open = ~reached(i) & ~grid_->plane().word(i) & (w == last_word_ ? last_mask_ : ~Word{0});
+        const Word open = ~reached(i) & ~grid_->plane().word(i) & window;
         if (open == 0U) continue;
         const Word fresh = (moves_ == GuideMoves::kFaces ? face_layer(i, w, y, z, lx, hx)
                                                          : box_layer(i, w, y, z, lx, hx)) & open;
@@ -207,11 +230,12 @@ class GuideWave {
   }
 
   bool reached_start() const { return reached_start_; }
+  bool bounded() const { return bounded_; }
   // The labels were grown from `goal` in `scratch` over `grid`'s extent, and
   // reached their start: they still lead to the goal from the cells they
   // labelled, on the grid as it is now (the trace reads its occupancy).
   bool holds(const Grid& grid, const Cell& goal, const GuideScratch<Grid>& scratch) const {
-    return reached_start_ && s_ == &scratch && extent_ == grid.extent() && label_at(goal) == 1;
+    return reached_start_ && !bounded_ && s_ == &scratch && extent_ == grid.extent() && label_at(goal) == 1;
   }
   // Traces on `grid` from now on (the same extent, edited since the wave).
   void rebind(const Grid& grid) { grid_ = &grid; }
@@ -547,6 +571,9 @@ class GuideWave {
     if ((v & 1) != 0) s_->low.set(i);
     if ((v & 2) != 0) s_->high.set(i);
   }
+  // `offset` is not in [0, span] (one unsigned comparison).
+  static bool outside(int offset, int span) { return static_cast<unsigned>(offset) > static_cast<unsigned>(span); }
+
   static LatticePoint centre(const Cell& c) {
     return LatticePoint{c.x * kLatticeScale, c.y * kLatticeScale, c.z * kLatticeScale};
   }
@@ -556,7 +583,13 @@ class GuideWave {
   Cell extent_{0, 0, 0};
   std::size_t active_count_ = 0;  // length of the active list
   std::uint64_t work_ = 0;
-  int last_word_ = 0;  // the extent's last word of a row, and its cells
+  Cell lo_{0, 0, 0};  // the cells the wave may label: the extent, or begin()'s region in it
+  Cell hi_{0, 0, 0};
+  Cell span_{0, 0, 0};  // its words of a row and its rows, less one: last_word_ - first_word_, hi_ - lo_
+  bool bounded_ = false;
+  int first_word_ = 0;  // the first and last word of a row it may label, and their cells
+  Word first_mask_ = 0U;
+  int last_word_ = 0;
   Word last_mask_ = 0U;
   std::uint32_t layer_ = 0;
   GuideMoves moves_ = GuideMoves::kFaces;

@@ -41,14 +41,19 @@ class GuideSeeder {
   bool tried() const { return tried_; }
   int pass() const { return pass_; }
 
-  // Starts pass 0 (face moves) or 1 (26 moves) from the goal.
-  void begin(const Grid& grid, const Cell& goal, int pass) {
+  // Starts pass 0 (face moves) or 1 (26 moves) from the goal; with a
+  // region, the wave labels only its cells (GuideWave::begin).
+  void begin(const Grid& grid, const Cell& goal, int pass, const CellBox* region = nullptr) {
     tried_ = true;
     pass_ = pass;
     goal_ = goal;
     tracing_ = false;
-    wave_.begin(grid, goal, *scratch_, pass == 0 ? GuideMoves::kFaces : GuideMoves::kAll);
+    wave_.begin(grid, goal, *scratch_, pass == 0 ? GuideMoves::kFaces : GuideMoves::kAll, region);
   }
+  // The wave, bounded to a region, stopped growing without reaching the
+  // start: the region holds no route, which proves nothing (begin again
+  // without it).
+  bool region_exhausted() const { return wave_.bounded() && !tracing_ && !wave_.reached_start(); }
 
   // One unit: a layer of the wave, or once it reached the start a step of
   // the route trace. True while either goes on: then call again; after

@@ -117,7 +117,8 @@ class Planner {
   //    to the first point after it from which the path is free to the goal
   //    (a 26-neighbour guide wave from just past the obstacle on the way
   //    into that point, which grows only as far as the point before the
-  //    cut), spliced in and refined (the error factor over kReplanStall
+  //    cut, first in the box of the two grown by kDetourRegion cells, then
+  //    over the grid when the box holds no detour), spliced in and refined (the error factor over kReplanStall
   //    iterations);
   //  - when the last search's guide wave is still in the scratch (grown
   //    from this goal over this extent; MaxParticles >= 2), the route its
@@ -246,7 +247,7 @@ class Planner {
           if (!fly_.step()) finish_flyable();
           break;
         case Phase::kDetour:
-          if (!guide_.grow(detour_before_)) finish_detour();
+          detour_step();
           break;
         case Phase::kRetrace:
           if (!guide_.grow(start_cell_)) finish_retrace();
@@ -392,6 +393,8 @@ class Planner {
   bool replan_ahead(const Grid& grid, const Cell& from, std::uint32_t seed);
   bool keep_or_detour();
   void begin_detour();
+  void detour_step();
+  static constexpr int kDetourRegion = 6;  // cells around the cut's ends a detour's wave searches first
   void finish_tail();
   void finish_retrace();
   bool pick_replan_candidate();
