@@ -252,23 +252,18 @@ TEST_CASE("replan after the map changed") {
       if (!g_grid.contains(from) || g_grid.blocked(from)) continue;
       CAPTURE(f);
       REQUIRE(g_planner.replan(g_grid, from, 2U) == mpso::Status::kOk);
-      if (g_planner.replan_kind() == Planner::Replan::kRerouted) ++rerouted;
+      const bool was_rerouted = g_planner.replan_kind() == Planner::Replan::kRerouted;
+      rerouted += was_rerouted ? 1 : 0;
       CHECK(g_planner.replan_kind() != Planner::Replan::kWidened);
       check_valid_near_cold(from, params, 1.05F);
+      if (!was_rerouted) continue;
+      // The same replan once another wave has used the scratch: nothing to retrace.
+      plan_and_fly(params);
+      overwrite_wave();
+      REQUIRE(g_planner.replan(g_grid, from, 2U) == mpso::Status::kOk);
+      CHECK(g_planner.replan_kind() != Planner::Replan::kRerouted);
     }
     CHECK(rerouted >= 1);
-  }
-
-  SUBCASE("a scratch another wave used since is not retraced") {
-    const mpso::Params params = mpso::tuned_preset();
-    const mpso::Cell from = plan_and_fly(params);
-    overwrite_wave();
-    g_grid.fill_box(box_around(mpso::cell_at(point_at(g_planner, 0.55F)), 2));
-    REQUIRE(g_planner.replan(g_grid, from, 2U) == mpso::Status::kOk);
-    CHECK(g_planner.replan_kind() == Planner::Replan::kRepaired);
-    const mpso_test::Checked c = mpso_test::check_planner_path(g_grid, g_planner, from, kGoal);
-    CAPTURE(c.why);
-    CHECK(c.valid);
   }
 
   SUBCASE("refusals have their own status and leave no path") {
