@@ -10,14 +10,18 @@
 #include "mpso/mpso.hpp"
 #include "support/flight_check.hpp"
 #include "support/path_validator.hpp"
+#include "support/suite_planner.hpp"
 
 namespace {
 
-using Grid = mpso::OccupancyGrid<25, 25, 25>;
+// The suite's grid and guide scratch (suite_planner.hpp: the 128 KB target
+// holds one of each beside doctest's heap); a planner of 32 waypoints of its
+// own, for the longer routes the limits need.
+using Grid = mpso_test::SuiteGrid;
 using Planner = mpso::Planner<Grid, 10, 32>;
 
-Grid g_grid;
-Planner::Scratch g_scratch;
+Grid& g_grid = mpso_test::g_suite_grid;
+Planner::Scratch& g_scratch = mpso_test::g_suite_guide;
 Planner g_planner;
 
 constexpr double kDeg = 180.0 / 3.14159265358979323846;

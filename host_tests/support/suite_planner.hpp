@@ -1,5 +1,6 @@
 // The core suite's one grid, guide scratch and planner of the paper's size,
-// shared by test_planner.cpp and test_replan.cpp: the suite also runs on a
+// shared by test_planner.cpp, test_replan.cpp and test_flight_limits.cpp (its
+// grid and scratch): the suite also runs on a
 // 128 KB target (stm32f405), whose RAM holds one set beside doctest's heap.
 #pragma once
 
