@@ -1,5 +1,6 @@
 #include "cli_support.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -145,7 +146,7 @@ CLI::Validator Real(double lo, double hi, const std::string& unit) {
 }
 
 CLI::Validator Reals(int n, const std::string& what) {
-  return checking([n, what](std::string& text) {
+  return checking([n, what](const std::string& text) {
     std::vector<double> v(static_cast<std::size_t>(n));
     if (!parse_reals(text, n, v.data())) return in_quotes(text) + " is not " + what;
     return std::string();
@@ -153,7 +154,7 @@ CLI::Validator Reals(int n, const std::string& what) {
 }
 
 CLI::Validator IntegerList(long long lo, long long hi) {
-  return checking([lo, hi](std::string& text) {
+  return checking([lo, hi](const std::string& text) {
     std::string bad;
     long long v = 0;
     if (!find_bad_part(
@@ -165,7 +166,7 @@ CLI::Validator IntegerList(long long lo, long long hi) {
 }
 
 CLI::Validator RealList(double lo, double hi, const std::string& unit) {
-  return checking([lo, hi, unit](std::string& text) {
+  return checking([lo, hi, unit](const std::string& text) {
     std::string bad;
     const auto ok = [lo, hi](const std::string& part) {
       double v = 0.0;
@@ -208,22 +209,17 @@ std::vector<double> real_list(const std::string& text) {
 }
 
 CLI::Validator OneOf(std::vector<std::string> words, const std::string& what) {
-  return checking([words = std::move(words), what](std::string& text) {
-    for (const std::string& w : words) {
-      if (w == text) return std::string();
-    }
+  return checking([words = std::move(words), what](const std::string& text) {
+    if (std::find(words.begin(), words.end(), text) != words.end()) return std::string();
     return "unknown " + what + " " + in_quotes(text) + " (" + join(words) + ")";
   });
 }
 
 CLI::Validator WordList(std::vector<std::string> words) {
-  return checking([words = std::move(words)](std::string& text) {
+  return checking([words = std::move(words)](const std::string& text) {
     std::string bad;
     const auto known = [&words](const std::string& part) {
-      for (const std::string& w : words) {
-        if (w == part) return true;
-      }
-      return false;
+      return std::find(words.begin(), words.end(), part) != words.end();
     };
     if (!find_bad_part(text, known, bad)) return std::string();
     return in_quotes(bad) + " is none of " + join(words);
@@ -231,7 +227,7 @@ CLI::Validator WordList(std::vector<std::string> words) {
 }
 
 CLI::Validator FileName() {
-  return checking([](std::string& text) {
+  return checking([](const std::string& text) {
     if (text.empty()) return std::string("needs a file name");
     if (text[0] == '-') return in_quotes(text) + " is not a file name (one that begins with '-': ./" + visible(text) + ")";
     return std::string();

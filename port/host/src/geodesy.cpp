@@ -58,7 +58,7 @@ std::string each_point(const std::vector<Point>& from, std::vector<Vec3>& to, co
     out.reserve(from.size());
     for (const Point& p : from) {
       Vec3 q{};
-      const std::string e = convert(p, q);
+      std::string e = convert(p, q);
       if (!e.empty()) return e;
       out.push_back(q);
     }
@@ -76,7 +76,7 @@ template <class Convert>
 std::string through_local(const Frame& f, const std::vector<Vec3>& from, std::vector<Vec3>& to,
                           const Convert& convert) {
   try {
-    const std::string e = need_geodetic(f);
+    std::string e = need_geodetic(f);
     if (!e.empty()) return e;
     const GeographicLib::LocalCartesian lc = make_local(f);
     return each_point(from, to, [&lc, &convert](const Vec3& p, Vec3& q) { return convert(lc, p, q); });
