@@ -277,3 +277,71 @@ TEST_CASE("guide route: turning points give a free path when they fit, and stay 
   CHECK(checked > 40);
   CHECK(trimmed > 5);
 }
+
+// The cost bound (guide_bound.hpp): from a limit of the start's distance on,
+// the same route to the bit as the unbounded wave; below it the start is not
+// reached and the wave says it withheld cells; every label lies in
+// label_box(); and only a wave that withheld nothing decides reachability.
+// The waves share one scratch, some left half grown, so a label the clearing
+// forgot would lengthen or cut a later wave against the reference.
+TEST_CASE("guide wave with a cost bound: the unbounded route from the distance on, the start unreached below it") {
+  mpso::Xorshift32 rng(31U);
+  mpso::GuideWave<Grid> wave;
+  int same_route = 0, below = 0, decided = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const auto [start, goal] = random_trial(g_grid, rng, trial % 3 == 0 ? 0.6F : 0.3F);
+    for (int kind = 0; kind < 2; ++kind) {
+      CAPTURE(trial);
+      CAPTURE(kind);
+      const mpso::GuideMoves moves = kind == 1 ? mpso::GuideMoves::kAll : mpso::GuideMoves::kFaces;
+      const int d = wave_against_reference(wave, g_grid, g_scratch, g_reference, start, goal, kind);
+      mpso::Vec3 free_route[32];
+      const int free_m = d >= 0 ? wave.turning_points(start, goal, free_route, 32) : -1;
+      const auto h = static_cast<int>(mpso::lower_bound_distance(goal, start, kind == 1));
+      for (int limit = h; limit <= (d >= 0 ? d + 3 : h + 40); limit += d >= 0 ? 1 : 8) {
+        CAPTURE(limit);
+        const mpso::WaveBound bound{start, static_cast<std::uint32_t>(limit)};
+        wave.begin(g_grid, goal, g_scratch, moves, nullptr, &bound);
+        if (rng.below(4U) == 0U) {  // left half grown: the next wave clears all the scratch
+          wave.grow(start);
+          wave.begin(g_grid, goal, g_scratch, moves, nullptr, &bound);
+        }
+        grow_to_end(wave, g_grid, start);
+        const mpso::CellBox box = mpso::label_box(bound, goal, kind == 1);
+        int stray = 0;
+        for (int z = 0; z < kEz; ++z)
+          for (int y = 0; y < kEy; ++y)
+            for (int x = 0; x < kEx; ++x) {
+              const std::size_t i = Grid::Plane::bit_index(x, y, z);
+              if (!g_scratch.low.get(i) && !g_scratch.high.get(i)) continue;
+              const mpso::Cell c{x, y, z};
+              const bool in_box = x >= box.min.x && x <= box.max.x && y >= box.min.y && y <= box.max.y &&
+                                  z >= box.min.z && z <= box.max.z;
+              const std::uint32_t sum =
+                  mpso::lower_bound_distance(goal, c, kind == 1) + mpso::lower_bound_distance(c, start, kind == 1);
+              stray += in_box && sum <= static_cast<std::uint32_t>(limit) ? 0 : 1;
+            }
+        CHECK(stray == 0);
+        if (d >= 0 && limit >= d) {
+          REQUIRE(wave.reached_start());
+          CHECK(wave.layers() == static_cast<std::uint32_t>(d));
+          mpso::Vec3 route[32];
+          REQUIRE(wave.turning_points(start, goal, route, 32) == free_m);
+          bool same = true;
+          for (int i = 0; i < free_m; ++i) same = same && route[i] == free_route[i];
+          CHECK(same);
+          ++same_route;
+        } else {
+          CHECK_FALSE(wave.reached_start());
+          // Unreached by a wave that withheld nothing: the reference finds no route either.
+          if (!wave.pruned()) CHECK(d < 0);
+          below += d >= 0 ? 1 : 0;
+          decided += d < 0 && !wave.pruned() ? 1 : 0;
+        }
+      }
+    }
+  }
+  CHECK(same_route > 100);
+  CHECK(below > 30);
+  CHECK(decided > 5);
+}

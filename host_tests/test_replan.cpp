@@ -90,7 +90,7 @@ void overwrite_wave() {
   const mpso::Cell elsewhere{1, 14, 14};
   mpso::GuideSeeder<Grid, Planner::kMaxWaypoints> other;
   other.reset(&g_guide);
-  other.begin(g_grid, elsewhere, 0);
+  other.begin(g_grid, elsewhere, kStart, 0);
   mpso::Vec3 route[Planner::kMaxWaypoints];
   REQUIRE(other.take_route(kStart, elsewhere, route) >= 0);
 }
@@ -212,10 +212,10 @@ TEST_CASE("replan after the map changed") {
     mpso::Vec3 fresh[Planner::kMaxWaypoints];
     Seeder seeder;
     seeder.reset(&g_guide);
-    seeder.begin(g_grid, kGoal, 1);
+    seeder.begin(g_grid, kGoal, c, 1);
     const int fresh_n = seeder.take_route(c, kGoal, fresh);
     REQUIRE(fresh_n >= 0);
-    seeder.begin(g_grid, kGoal, 1);
+    seeder.begin(g_grid, kGoal, kStart, 1);
     mpso::Vec3 route[Planner::kMaxWaypoints];
     REQUIRE(seeder.take_route(kStart, kGoal, route) >= 0);
     CHECK(seeder.holds_wave_to(g_grid, kGoal));

@@ -23,4 +23,20 @@ struct CellBox {
   Cell max;
 };
 
+// The smallest box holding a and b, grown by margin.x, .y, .z cells on
+// each side of its axis (a negative margin is taken as 0).
+constexpr CellBox box_around(const Cell& a, const Cell& b, const Cell& margin) {
+  const Cell m{margin.x > 0 ? margin.x : 0, margin.y > 0 ? margin.y : 0, margin.z > 0 ? margin.z : 0};
+  return CellBox{{(a.x < b.x ? a.x : b.x) - m.x, (a.y < b.y ? a.y : b.y) - m.y, (a.z < b.z ? a.z : b.z) - m.z},
+                 {(a.x > b.x ? a.x : b.x) + m.x, (a.y > b.y ? a.y : b.y) + m.y, (a.z > b.z ? a.z : b.z) + m.z}};
+}
+
+// The cells in both boxes: empty (some min > max) when there are none.
+constexpr CellBox box_intersection(const CellBox& a, const CellBox& b) {
+  return CellBox{{a.min.x > b.min.x ? a.min.x : b.min.x, a.min.y > b.min.y ? a.min.y : b.min.y,
+                  a.min.z > b.min.z ? a.min.z : b.min.z},
+                 {a.max.x < b.max.x ? a.max.x : b.max.x, a.max.y < b.max.y ? a.max.y : b.max.y,
+                  a.max.z < b.max.z ? a.max.z : b.max.z}};
+}
+
 }  // namespace mpso

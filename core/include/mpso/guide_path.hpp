@@ -61,6 +61,8 @@
 
 #include "mpso/bit_plane.hpp"
 #include "mpso/cell.hpp"
+#include "mpso/guide_bound.hpp"
+#include "mpso/guide_scratch.hpp"
 #include "mpso/lattice.hpp"
 #include "mpso/neighbours.hpp"
 #include "mpso/segment.hpp"
@@ -68,37 +70,6 @@
 #include "mpso/vec3.hpp"
 
 namespace mpso {
-namespace guide_detail {
-template <bool Small>
-struct MarkIndex {
-  using Type = std::uint32_t;
-};
-template <>
-struct MarkIndex<true> {
-  using Type = std::uint16_t;
-};
-}  // namespace guide_detail
-}  // namespace mpso
-
-namespace mpso {
-
-// Label bit planes in the grid's layout: label = low + 2 high; 0 = not
-// reached, 1..3 = (distance mod 3) + 1. Then one bit per row word of the
-// plane: `active` (the last layer labelled a cell in it) and `candidate`
-// (the next layer computes it), and for each the list of its mark words
-// that are not 0 (in no order: a layer's result does not depend on it).
-template <class Grid>
-struct GuideScratch {
-  using Word = typename Grid::Plane::Word;
-  static constexpr std::size_t kMarkWords = (Grid::Plane::kWordCount + 31U) / 32U;
-  using MarkIndex = typename guide_detail::MarkIndex<(kMarkWords <= 65536U)>::Type;
-  typename Grid::Plane low{};
-  typename Grid::Plane high{};
-  Word active[kMarkWords]{};
-  Word candidate[kMarkWords]{};
-  MarkIndex active_list[kMarkWords]{};
-  MarkIndex candidate_list[kMarkWords]{};
-};
 
 // Where a route trace stands (GuideWave::trace_step), kept by the caller so
 // that the walk can be cut into units of work. All zero bits by default (a
@@ -130,30 +101,27 @@ class GuideWave {
   static constexpr int kTop = Plane::kWordBits - 1;
 
  public:
-  // Starts the wave at `goal`. The scratch is cleared. With a `region`
-  // (clipped to the extent, holding the goal), only its cells are labelled:
-  // a wave that stops growing there proves nothing outside it.
+  // Starts the wave at `goal`. With a `region` (clipped to the extent,
+  // holding the goal), only its cells are labelled: a wave that stops
+  // growing there proves nothing outside it. With a `bound`, only the cells
+  // it allows (guide_bound.hpp): pruned() then says whether it withheld one.
+  // The scratch is cleared where the last wave could have labelled cells
+  // (all of it when a wave was left half grown).
   void begin(const Grid& grid, const Cell& goal, GuideScratch<Grid>& scratch, GuideMoves moves = GuideMoves::kFaces,
-             const CellBox* region = nullptr) {
+             const CellBox* region = nullptr, const WaveBound* bound = nullptr) {
     grid_ = &grid;
     s_ = &scratch;
     moves_ = moves;
     extent_ = grid.extent();
-    lo_ = Cell{0, 0, 0};
-    hi_ = Cell{extent_.x - 1, extent_.y - 1, extent_.z - 1};
+    const CellBox whole{{0, 0, 0}, {extent_.x - 1, extent_.y - 1, extent_.z - 1}};
     bounded_ = region != nullptr;
-    if (bounded_) {
-      lo_ = Cell{region->min.x > 0 ? region->min.x : 0, region->min.y > 0 ? region->min.y : 0,
-                 region->min.z > 0 ? region->min.z : 0};
-      hi_ = Cell{region->max.x < hi_.x ? region->max.x : hi_.x, region->max.y < hi_.y ? region->max.y : hi_.y,
-                 region->max.z < hi_.z ? region->max.z : hi_.z};
-    }
-    s_->low.clear();
-    s_->high.clear();
-    for (std::size_t i = 0; i < kMarkWords; ++i) {
-      s_->active[i] = 0U;
-      s_->candidate[i] = 0U;
-    }
+    const CellBox allowed = bounded_ ? box_intersection(*region, whole) : whole;
+    lo_ = allowed.min;
+    hi_ = allowed.max;
+    has_bound_ = bound != nullptr;
+    pruned_ = false;
+    if (has_bound_) bound_ = *bound;
+    clear_scratch(has_bound_ ? box_intersection(allowed, label_box(bound_, goal, moves == GuideMoves::kAll)) : allowed);
     const std::size_t g = Plane::bit_index(goal.x, goal.y, goal.z);
     set_label(g, 1);
     active_count_ = 0;
@@ -182,6 +150,7 @@ class GuideWave {
     const std::size_t candidates = candidates_around_active(visits);
     const Word lx = (from & 1U) != 0U ? Word{0} : ~Word{0};  // label `from` = (low ^ lx) & (high ^ hx)
     const Word hx = (from & 2U) != 0U ? Word{0} : ~Word{0};
+    const std::int32_t reach = bound_reach();
     bool grew = false;
     // Labels written in this pass carry `to`, never `from`, so a word updated
     // before its neighbours does not change what they read as the last layer.
@@ -213,9 +182,15 @@ class GuideWave {
         // behind the front are such.
         const Word open = ~reached(i) & ~grid_->plane().word(i) & window;
         if (open == 0U) continue;
-        const Word fresh = (moves_ == GuideMoves::kFaces ? face_layer(i, w, y, z, lx, hx)
-                                                         : box_layer(i, w, y, z, lx, hx)) & open;
+        Word fresh = (moves_ == GuideMoves::kFaces ? face_layer(i, w, y, z, lx, hx)
+                                                   : box_layer(i, w, y, z, lx, hx)) & open;
         if (fresh == 0U) continue;
+        if (has_bound_) {
+          const Word within = bound_mask(w, y, z, reach);
+          if ((fresh & ~within) != 0U) pruned_ = true;
+          fresh &= within;
+          if (fresh == 0U) continue;
+        }
         if ((to & 1U) != 0U) s_->low.word(i) |= fresh;
         if ((to & 2U) != 0U) s_->high.word(i) |= fresh;
         mark_active(i);
@@ -226,11 +201,15 @@ class GuideWave {
     ++layer_;
     reached_start_ = label(Plane::bit_index(start.x, start.y, start.z)) != 0;
     growing_ = !reached_start_ && grew;
+    if (!growing_) leave_tidy();
     return growing_;
   }
 
   bool reached_start() const { return reached_start_; }
   bool bounded() const { return bounded_; }
+  // The bound withheld a cell the wave would have labelled: a wave that
+  // stopped growing proves nothing then (begin again with a larger limit).
+  bool pruned() const { return pruned_; }
   // The labels were grown from `goal` in `scratch` over `grid`'s extent, and
   // reached their start: they still lead to the goal from the cells they
   // labelled, on the grid as it is now (the trace reads its occupancy).
@@ -399,6 +378,63 @@ class GuideWave {
       }
     }
     return out;
+  }
+
+  // --- the bound and the scratch ------------------------------------------
+
+  // The bound's room for the layer being grown: its cells c need
+  // h(c, start) <= reach (negative: none).
+  std::int32_t bound_reach() const {
+    if (!has_bound_) return 0;
+    const std::int64_t r = static_cast<std::int64_t>(bound_.limit) - static_cast<std::int64_t>(layer_) - 1;
+    constexpr std::int64_t kFar = std::int64_t{1} << 28;  // beyond any grid's distances
+    return static_cast<std::int32_t>(r < 0 ? -1 : r > kFar ? kFar : r);
+  }
+
+  // The cells of word w of row (y, z) within `reach` of the bound's start:
+  // a run of x around start.x (city-block: the row's y and z offsets use up
+  // part of the reach; chessboard: they must fit it).
+  Word bound_mask(int w, int y, int z, std::int32_t reach) const {
+    const Cell& s = bound_.start;
+    const std::int32_t dy = y > s.y ? y - s.y : s.y - y;
+    const std::int32_t dz = z > s.z ? z - s.z : s.z - z;
+    const std::int32_t rx = moves_ == GuideMoves::kAll ? (dy <= reach && dz <= reach ? reach : -1) : reach - dy - dz;
+    if (rx < 0) return 0U;
+    return Plane::row_mask(w, s.x + rx + 1) & ~Plane::row_mask(w, s.x - rx);
+  }
+
+  // Clears what the last wave may have left, then notes where this one may
+  // label (`next`) and that its marks are in use.
+  void clear_scratch(const CellBox& next) {
+    if (s_->growing == 0U) {
+      const CellBox& d = s_->dirty;
+      for (int z = d.min.z; z <= d.max.z; ++z) {
+        for (int y = d.min.y; y <= d.max.y; ++y) {
+          const std::size_t row = Plane::row_word(y, z);
+          for (int w = d.min.x / Plane::kWordBits; w <= d.max.x / Plane::kWordBits; ++w) {
+            s_->low.word(row + static_cast<std::size_t>(w)) = 0U;
+            s_->high.word(row + static_cast<std::size_t>(w)) = 0U;
+          }
+        }
+      }
+    } else {
+      s_->low.clear();
+      s_->high.clear();
+      for (std::size_t i = 0; i < kMarkWords; ++i) {
+        s_->active[i] = 0U;
+        s_->candidate[i] = 0U;
+      }
+    }
+    s_->dirty = next;
+    s_->growing = 1U;
+  }
+
+  // The wave stopped growing: its last layer's marks are cleared (every
+  // candidate mark already is), so the next wave need not clear them.
+  void leave_tidy() {
+    for (std::size_t k = 0; k < active_count_; ++k) s_->active[s_->active_list[k]] = 0U;
+    active_count_ = 0;
+    s_->growing = 0U;
   }
 
   // --- active and candidate words ------------------------------------------
@@ -587,6 +623,9 @@ class GuideWave {
   Cell hi_{0, 0, 0};
   Cell span_{0, 0, 0};  // its words of a row and its rows, less one: last_word_ - first_word_, hi_ - lo_
   bool bounded_ = false;
+  bool has_bound_ = false;
+  bool pruned_ = false;
+  WaveBound bound_{};
   int first_word_ = 0;  // the first and last word of a row it may label, and their cells
   Word first_mask_ = 0U;
   int last_word_ = 0;

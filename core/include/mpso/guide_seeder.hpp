@@ -41,14 +41,23 @@ class GuideSeeder {
   bool tried() const { return tried_; }
   int pass() const { return pass_; }
 
-  // Starts pass 0 (face moves) or 1 (26 moves) from the goal; with a
-  // region, the wave labels only its cells (GuideWave::begin).
-  void begin(const Grid& grid, const Cell& goal, int pass, const CellBox* region = nullptr) {
+  // Starts pass 0 (face moves) or 1 (26 moves) from the goal towards the
+  // start; with a region, the wave labels only its cells (GuideWave::begin).
+  // The wave is bounded by a limit on the route's length a little above the
+  // start's lower-bound distance (guide_bound.hpp); a wave that does not
+  // reach the start within it is begun again with four times the slack,
+  // then unbounded, so that only a wave that withheld nothing ends it.
+  void begin(const Grid& grid, const Cell& goal, const Cell& start, int pass, const CellBox* region = nullptr) {
     tried_ = true;
     pass_ = pass;
+    grid_ = &grid;
     goal_ = goal;
-    tracing_ = false;
-    wave_.begin(grid, goal, *scratch_, pass == 0 ? GuideMoves::kFaces : GuideMoves::kAll, region);
+    start_ = start;
+    has_region_ = region != nullptr;
+    if (has_region_) region_ = *region;
+    const std::uint32_t h = lower_bound_distance(goal, start, pass == 1);
+    slack_ = kFirstSlack + h / kSlackShare;
+    begin_wave();
   }
   // The wave, bounded to a region, stopped growing without reaching the
   // start: the region holds no route, which proves nothing (begin again
@@ -61,7 +70,12 @@ class GuideSeeder {
   bool grow(const Cell& start) {
     if (!tracing_) {
       if (wave_.grow(start)) return true;
-      if (!wave_.reached_start()) return false;
+      if (!wave_.reached_start()) {
+        if (!wave_.pruned()) return false;
+        slack_ = slack_ > kUnbounded / 4U ? kUnbounded : slack_ * 4U;
+        begin_wave();
+        return true;
+      }
       wave_.begin_trace(trace_, start, goal_);
       tracing_ = true;
       return !trace_.done;
@@ -123,11 +137,30 @@ class GuideSeeder {
   bool over_capacity() const { return over_capacity_; }
 
  private:
+  // The first wave's slack over the lower-bound distance h: kFirstSlack +
+  // h / kSlackShare layers. Past kUnbounded the wave has no bound.
+  static constexpr std::uint32_t kFirstSlack = 4U;
+  static constexpr std::uint32_t kSlackShare = 8U;
+  static constexpr std::uint32_t kUnbounded = std::uint32_t{1} << 26;
+
+  void begin_wave() {
+    const GuideMoves moves = pass_ == 0 ? GuideMoves::kFaces : GuideMoves::kAll;
+    const WaveBound bound{start_, lower_bound_distance(goal_, start_, pass_ == 1) + slack_};
+    wave_.begin(*grid_, goal_, *scratch_, moves, has_region_ ? &region_ : nullptr,
+                slack_ >= kUnbounded ? nullptr : &bound);
+    tracing_ = false;
+  }
+
   Scratch* scratch_ = nullptr;
+  const Grid* grid_ = nullptr;
   GuideWave<Grid> wave_{};
   GuideTrace trace_{};
   PointStore<MaxWaypoints> route_{};  // the kept turning points, written by the trace
   Cell goal_{0, 0, 0};
+  Cell start_{0, 0, 0};
+  CellBox region_{{0, 0, 0}, {0, 0, 0}};
+  std::uint32_t slack_ = 0;
+  bool has_region_ = false;
   bool tracing_ = false;  // the wave reached the start; grow() steps the trace
   int pass_ = 0;
   int needed_ = 0;

@@ -98,7 +98,7 @@ class Planner {
     if (s != Status::kOk) return s;
     replan_ = Replan::kNone;
     if (guide_.available() && params_.guide_first) {
-      guide_.begin(eval_.grid(), goal_cell_, both_guides_first() ? 1 : 0);
+      guide_.begin(eval_.grid(), goal_cell_, start_cell_, both_guides_first() ? 1 : 0);
       phase_ = Phase::kGuide;
     } else {
       begin_flyable();

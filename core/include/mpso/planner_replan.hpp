@@ -121,13 +121,8 @@ inline void Planner<Grid, MaxParticles, MaxWaypoints>::begin_detour() {
   // First in the box of the cut's two ends grown by kDetourRegion cells on
   // every side (a 7x7x7 box on the path needs 4): a wave over the whole
   // grid labels the ball around the rejoining point, most of a small grid.
-  const Cell& a = detour_before_;
-  const Cell& b = detour_after_;
-  const CellBox region{{(a.x < b.x ? a.x : b.x) - kDetourRegion, (a.y < b.y ? a.y : b.y) - kDetourRegion,
-                        (a.z < b.z ? a.z : b.z) - kDetourRegion},
-                       {(a.x > b.x ? a.x : b.x) + kDetourRegion, (a.y > b.y ? a.y : b.y) + kDetourRegion,
-                        (a.z > b.z ? a.z : b.z) + kDetourRegion}};
-  guide_.begin(eval_.grid(), detour_after_, 1, &region);
+  const CellBox region = box_around(detour_before_, detour_after_, Cell{kDetourRegion, kDetourRegion, kDetourRegion});
+  guide_.begin(eval_.grid(), detour_after_, detour_before_, 1, &region);
   phase_ = Phase::kDetour;
 }
 
@@ -137,7 +132,7 @@ template <class Grid, int MaxParticles, int MaxWaypoints>
 inline void Planner<Grid, MaxParticles, MaxWaypoints>::detour_step() {
   if (guide_.grow(detour_before_)) return;
   if (guide_.region_exhausted()) {
-    guide_.begin(eval_.grid(), detour_after_, 1);
+    guide_.begin(eval_.grid(), detour_after_, detour_before_, 1);
   } else {
     finish_detour();
   }

@@ -48,12 +48,12 @@ inline void Planner<Grid, MaxParticles, MaxWaypoints>::finish_guide() {
   // The face wave's and the diagonal wave's routes often go different ways
   // round a building; the swarm keeps whichever is shorter.
   if (before_swarm && pass == 1 && both_guides_first()) {
-    guide_.begin(eval_.grid(), goal_cell_, 0);
+    guide_.begin(eval_.grid(), goal_cell_, start_cell_, 0);
     phase_ = Phase::kGuide;
     return;
   }
   if (pass == 0 && params_.guide_diagonal && !before_swarm) {
-    guide_.begin(eval_.grid(), goal_cell_, 1);
+    guide_.begin(eval_.grid(), goal_cell_, start_cell_, 1);
     phase_ = Phase::kGuide;
     return;
   }

@@ -114,7 +114,7 @@ inline void Planner<Grid, MaxParticles, MaxWaypoints>::finish_iteration_work(boo
     stall_reference_ = -1.0F;
     stall_since_ = iteration_;
     if (guide_.available() && params_.guide_after != 0U && !guide_.tried() && iteration_ >= params_.guide_after) {
-      guide_.begin(eval_.grid(), goal_cell_, 0);
+      guide_.begin(eval_.grid(), goal_cell_, start_cell_, 0);
       phase_ = Phase::kGuide;
       return;
     }
