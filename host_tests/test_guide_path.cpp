@@ -307,7 +307,7 @@ TEST_CASE("guide wave with a cost bound: the unbounded route from the distance o
           wave.begin(g_grid, goal, g_scratch, moves, nullptr, &bound);
         }
         grow_to_end(wave, g_grid, start);
-        const mpso::CellBox box = mpso::label_box(bound, goal, kind == 1);
+        const mpso::CellBox box = mpso::label_box(bound, goal, kind == 1, Grid::Plane::kWordBits);
         int stray = 0;
         for (int z = 0; z < kEz; ++z)
           for (int y = 0; y < kEy; ++y)
@@ -317,8 +317,13 @@ TEST_CASE("guide wave with a cost bound: the unbounded route from the distance o
               const mpso::Cell c{x, y, z};
               const bool in_box = x >= box.min.x && x <= box.max.x && y >= box.min.y && y <= box.max.y &&
                                   z >= box.min.z && z <= box.max.z;
-              const std::uint32_t sum =
-                  mpso::lower_bound_distance(goal, c, kind == 1) + mpso::lower_bound_distance(c, start, kind == 1);
+              // The bound is kept by whole row words: some cell of c's word meets it.
+              std::uint32_t sum = ~0U;
+              for (int wx = x - x % 32; wx < x - x % 32 + 32 && wx < kEx; ++wx) {
+                const std::uint32_t via = mpso::lower_bound_distance(goal, c, kind == 1) +
+                                          mpso::lower_bound_distance(mpso::Cell{wx, y, z}, start, kind == 1);
+                sum = via < sum ? via : sum;
+              }
               stray += in_box && sum <= static_cast<std::uint32_t>(limit) ? 0 : 1;
             }
         CHECK(stray == 0);

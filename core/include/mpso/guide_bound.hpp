@@ -19,8 +19,9 @@
 // a wave proves the goal unreachable.
 //
 // Where its labels can lie: d(G, c) >= h(G, c), so h(G, c) + h(c, S) <= limit
-// holds for every labelled cell, a box around S and G (label_box()): the
-// scratch outside it stays 0, and the next wave clears only that box.
+// holds for every labelled cell (up to a word's width along x), a box around
+// S and G (label_box()): the scratch outside it stays 0, and the next wave
+// clears only that box.
 #pragma once
 
 #include <cstdint>
@@ -53,10 +54,13 @@ constexpr std::uint32_t lower_bound_distance(const Cell& a, const Cell& b, bool 
 // sum is at least |c_i - G_i| + |c_i - S_i|, and for city-block the other
 // two axes add at least their share of h(G, S); so c_i lies within
 // (limit - rest) / 2 of the span [min(G_i, S_i), max(G_i, S_i)].
+// The wave bounds whole row words (GuideWave::within_bound): a cell is
+// labelled when a cell of its word, up to `word_bits` - 1 away along x,
+// meets the bound, so its own h(c, S) may exceed the bound's by as much.
 // (`chessboard`: 26 moves; else face moves.)
-constexpr CellBox label_box(const WaveBound& b, const Cell& goal, bool chessboard) {
+constexpr CellBox label_box(const WaveBound& b, const Cell& goal, bool chessboard, int word_bits) {
   using guide_bound_detail::abs_diff;
-  const std::int64_t limit = b.limit;
+  const std::int64_t limit = static_cast<std::int64_t>(b.limit) + word_bits - 1;
   const std::int64_t h = lower_bound_distance(goal, b.start, chessboard);
   const auto grow = [&](std::int32_t span) {
     const std::int64_t rest = chessboard ? limit - span : limit - h;

@@ -121,7 +121,7 @@ class GuideWave {
     has_bound_ = bound != nullptr;
     pruned_ = false;
     if (has_bound_) bound_ = *bound;
-    clear_scratch(has_bound_ ? box_intersection(allowed, label_box(bound_, goal, moves == GuideMoves::kAll)) : allowed);
+    clear_scratch(has_bound_ ? box_intersection(allowed, label_box(bound_, goal, moves == GuideMoves::kAll, Plane::kWordBits)) : allowed);
     const std::size_t g = Plane::bit_index(goal.x, goal.y, goal.z);
     set_label(g, 1);
     active_count_ = 0;
@@ -182,14 +182,12 @@ class GuideWave {
         // behind the front are such.
         const Word open = ~reached(i) & ~grid_->plane().word(i) & window;
         if (open == 0U) continue;
-        Word fresh = (moves_ == GuideMoves::kFaces ? face_layer(i, w, y, z, lx, hx)
-                                                   : box_layer(i, w, y, z, lx, hx)) & open;
+        const Word fresh = (moves_ == GuideMoves::kFaces ? face_layer(i, w, y, z, lx, hx)
+                                                         : box_layer(i, w, y, z, lx, hx)) & open;
         if (fresh == 0U) continue;
-        if (has_bound_) {
-          const Word within = bound_mask(w, y, z, reach);
-          if ((fresh & ~within) != 0U) pruned_ = true;
-          fresh &= within;
-          if (fresh == 0U) continue;
+        if (has_bound_ && !within_bound(w, y, z, reach)) {
+          pruned_ = true;
+          continue;
         }
         if ((to & 1U) != 0U) s_->low.word(i) |= fresh;
         if ((to & 2U) != 0U) s_->high.word(i) |= fresh;
@@ -391,16 +389,18 @@ class GuideWave {
     return static_cast<std::int32_t>(r < 0 ? -1 : r > kFar ? kFar : r);
   }
 
-  // The cells of word w of row (y, z) within `reach` of the bound's start:
-  // a run of x around start.x (city-block: the row's y and z offsets use up
-  // part of the reach; chessboard: they must fit it).
-  Word bound_mask(int w, int y, int z, std::int32_t reach) const {
+  // Word w of row (y, z) holds a cell within `reach` of the bound's start
+  // (city-block: the row's y and z offsets use up part of the reach;
+  // chessboard: they must fit it). Whole words: a superset of the bound's
+  // cells keeps every cell of a shortest route too, at a compare a word.
+  bool within_bound(int w, int y, int z, std::int32_t reach) const {
     const Cell& s = bound_.start;
+    const std::int32_t x0 = w * Plane::kWordBits;
+    const std::int32_t dx = s.x < x0 ? x0 - s.x : s.x > x0 + kTop ? s.x - x0 - kTop : 0;
     const std::int32_t dy = y > s.y ? y - s.y : s.y - y;
     const std::int32_t dz = z > s.z ? z - s.z : s.z - z;
-    const std::int32_t rx = moves_ == GuideMoves::kAll ? (dy <= reach && dz <= reach ? reach : -1) : reach - dy - dz;
-    if (rx < 0) return 0U;
-    return Plane::row_mask(w, s.x + rx + 1) & ~Plane::row_mask(w, s.x - rx);
+    if (moves_ == GuideMoves::kAll) return dx <= reach && dy <= reach && dz <= reach;
+    return dx + dy + dz <= reach;
   }
 
   // Clears what the last wave may have left, then notes where this one may

@@ -57,6 +57,11 @@ class GuideSeeder {
     if (has_region_) region_ = *region;
     const std::uint32_t h = lower_bound_distance(goal, start, pass == 1);
     slack_ = kFirstSlack + h / kSlackShare;
+    corridor_ = pass == 1 ? slack_ : 0U;
+    if (first_box_holds_half()) {
+      corridor_ = 0U;  // the bound would save little: the wave's first try is unbounded
+      slack_ = kUnbounded;
+    }
     begin_wave();
   }
   // The wave, bounded to a region, stopped growing without reaching the
@@ -71,8 +76,9 @@ class GuideSeeder {
     if (!tracing_) {
       if (wave_.grow(start)) return true;
       if (!wave_.reached_start()) {
-        if (!wave_.pruned()) return false;
-        slack_ = slack_ > kUnbounded / 4U ? kUnbounded : slack_ * 4U;
+        if (!wave_.pruned() && corridor_ == 0U) return false;
+        slack_ = slack_ > kUnbounded / kGrowth ? kUnbounded : slack_ * kGrowth;
+        corridor_ = corridor_ > kUnbounded / kGrowth ? kUnbounded : corridor_ * kGrowth;
         begin_wave();
         return true;
       }
@@ -139,15 +145,54 @@ class GuideSeeder {
  private:
   // The first wave's slack over the lower-bound distance h: kFirstSlack +
   // h / kSlackShare layers. Past kUnbounded the wave has no bound.
-  static constexpr std::uint32_t kFirstSlack = 4U;
-  static constexpr std::uint32_t kSlackShare = 8U;
+  static constexpr std::uint32_t kFirstSlack = 2U;
+  static constexpr std::uint32_t kSlackShare = 32U;
   static constexpr std::uint32_t kUnbounded = std::uint32_t{1} << 26;
+  static constexpr std::uint32_t kGrowth = 4U;  // each try's slack and corridor over the last
+
+  // The 26-move wave is also kept to a corridor, the box of the start and
+  // the goal grown by as many cells as its slack: under the chessboard
+  // bound every cell of the double cone between them is on some shortest
+  // route, far more than the route needs. The corridor grows with the
+  // slack until it holds the extent (then there is none).
+  // Where the first try may label (the face wave's bound box, the 26-move
+  // wave's corridor) holds at least half of the extent's cells: a small
+  // world, or a route across it. The bound then saves little, and a wave
+  // that needs a longer route than its first bound (paper-env2's 26-move
+  // wave: 30 moves where the chessboard distance is 21) costs more in its
+  // tries than one unbounded wave, so the first try is unbounded.
+  bool first_box_holds_half() const {
+    const Cell e = grid_->extent();
+    const CellBox whole{{0, 0, 0}, {e.x - 1, e.y - 1, e.z - 1}};
+    const auto m = static_cast<std::int32_t>(corridor_);
+    const WaveBound first{start_, lower_bound_distance(goal_, start_, false) + slack_};
+    const CellBox box = box_intersection(
+        pass_ == 1 ? box_around(start_, goal_, Cell{m, m, m}) : label_box(first, goal_, false, 1), whole);
+    const auto cells = [](const CellBox& b) {
+      return static_cast<std::uint64_t>(b.max.x - b.min.x + 1) * static_cast<std::uint64_t>(b.max.y - b.min.y + 1) *
+             static_cast<std::uint64_t>(b.max.z - b.min.z + 1);
+    };
+    return 2U * cells(box) >= cells(whole);
+  }
 
   void begin_wave() {
     const GuideMoves moves = pass_ == 0 ? GuideMoves::kFaces : GuideMoves::kAll;
     const WaveBound bound{start_, lower_bound_distance(goal_, start_, pass_ == 1) + slack_};
-    wave_.begin(*grid_, goal_, *scratch_, moves, has_region_ ? &region_ : nullptr,
-                slack_ >= kUnbounded ? nullptr : &bound);
+    CellBox region = region_;
+    bool bounded = has_region_;
+    if (corridor_ != 0U) {
+      const Cell e = grid_->extent();
+      const auto m = static_cast<std::int32_t>(corridor_);
+      const CellBox c = box_around(start_, goal_, Cell{m, m, m});
+      if (c.min.x <= 0 && c.min.y <= 0 && c.min.z <= 0 && c.max.x >= e.x - 1 && c.max.y >= e.y - 1 &&
+          c.max.z >= e.z - 1) {
+        corridor_ = 0U;
+      } else {
+        region = bounded ? box_intersection(region_, c) : c;
+        bounded = true;
+      }
+    }
+    wave_.begin(*grid_, goal_, *scratch_, moves, bounded ? &region : nullptr, slack_ >= kUnbounded ? nullptr : &bound);
     tracing_ = false;
   }
 
@@ -160,6 +205,7 @@ class GuideSeeder {
   Cell start_{0, 0, 0};
   CellBox region_{{0, 0, 0}, {0, 0, 0}};
   std::uint32_t slack_ = 0;
+  std::uint32_t corridor_ = 0;  // the 26-move wave's corridor margin, 0: none
   bool has_region_ = false;
   bool tracing_ = false;  // the wave reached the start; grow() steps the trace
   int pass_ = 0;
