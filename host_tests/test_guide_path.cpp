@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "mpso/guide_path.hpp"
+#include "mpso/guide_seeder.hpp"
 #include "mpso/occupancy_grid.hpp"
 #include "mpso/xorshift.hpp"
 #include "support/path_validator.hpp"
@@ -165,6 +166,20 @@ int wave_against_reference(mpso::GuideWave<G>& wave, const G& grid, mpso::GuideS
   return expected;
 }
 
+// Cells labelled in g_scratch outside `box`.
+int labels_outside(const mpso::CellBox& box) {
+  int n = 0;
+  for (int z = 0; z < kEz; ++z)
+    for (int y = 0; y < kEy; ++y)
+      for (int x = 0; x < kEx; ++x) {
+        const std::size_t i = Grid::Plane::bit_index(x, y, z);
+        const bool in = x >= box.min.x && x <= box.max.x && y >= box.min.y && y <= box.max.y && z >= box.min.z &&
+                        z <= box.max.z;
+        n += !in && (g_scratch.low.get(i) || g_scratch.high.get(i)) ? 1 : 0;
+      }
+  return n;
+}
+
 // A box around `c` reaching 1 to 4 cells out on each side (clipped by the wave).
 mpso::CellBox random_region(mpso::Xorshift32& rng, const mpso::Cell& c) {
   const auto reach = [&rng]() { return 1 + static_cast<int>(rng.below(4U)); };
@@ -287,7 +302,7 @@ TEST_CASE("guide route: turning points give a free path when they fit, and stay 
 TEST_CASE("guide wave with a cost bound: the unbounded route from the distance on, the start unreached below it") {
   mpso::Xorshift32 rng(31U);
   mpso::GuideWave<Grid> wave;
-  int same_route = 0, below = 0, decided = 0;
+  int same_route = 0, below = 0, decided = 0, tubes_pruned = 0;
   for (int trial = 0; trial < 60; ++trial) {
     const auto [start, goal] = random_trial(g_grid, rng, trial % 3 == 0 ? 0.6F : 0.3F);
     for (int kind = 0; kind < 2; ++kind) {
@@ -327,6 +342,17 @@ TEST_CASE("guide wave with a cost bound: the unbounded route from the distance o
               stray += in_box && sum <= static_cast<std::uint32_t>(limit) ? 0 : 1;
             }
         CHECK(stray == 0);
+        CHECK(labels_outside(g_scratch.dirty) == 0);
+        // The same limit in a tube around the segment: no label outside the
+        // box the next wave clears, no route shorter than the distance.
+        const mpso::WaveBound tube{start, static_cast<std::uint32_t>(limit), 1 + static_cast<int>(rng.below(3U))};
+        wave.begin(g_grid, goal, g_scratch, moves, nullptr, &tube);
+        grow_to_end(wave, g_grid, start);
+        CHECK(labels_outside(g_scratch.dirty) == 0);
+        if (wave.reached_start()) CHECK(wave.layers() >= static_cast<std::uint32_t>(d));
+        tubes_pruned += wave.pruned() ? 1 : 0;
+        wave.begin(g_grid, goal, g_scratch, moves, nullptr, &bound);
+        grow_to_end(wave, g_grid, start);
         if (d >= 0 && limit >= d) {
           REQUIRE(wave.reached_start());
           CHECK(wave.layers() == static_cast<std::uint32_t>(d));
@@ -349,4 +375,65 @@ TEST_CASE("guide wave with a cost bound: the unbounded route from the distance o
   CHECK(same_route > 100);
   CHECK(below > 30);
   CHECK(decided > 5);
+  CHECK(tubes_pruned > 30);
+}
+
+// The seeder's tries (guide_seeder.hpp): bounded waves in a tube, begun
+// again with more slack and a wider tube until one reaches the start or
+// withheld nothing. Every route is free, nearly all are the unbounded
+// wave's, and a goal is given up only when the reference BFS cannot reach it.
+TEST_CASE("guide seeder: bounded tries give free routes, mostly the unbounded wave's, no_path only when true") {
+  mpso::Xorshift32 rng(5U);
+  mpso::GuideWave<Grid> wave;
+  mpso::GuideSeeder<Grid, 32> seeder;
+  seeder.reset(&g_scratch);
+  int routes = 0, same = 0, unreachable = 0, retried = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    // Ends at most 2 cells apart on each axis: their box is under a quarter
+    // of the extent, so the first try is bounded (a larger one is not).
+    random_world(g_grid, rng, trial % 4 == 0 ? 0.62F : 0.35F, {kEx, kEy, kEz});
+    const mpso::Cell start = random_free_cell(g_grid, rng);
+    mpso::Cell goal = start;
+    for (int draw = 0; draw < 100 && goal == start; ++draw) {
+      const mpso::Cell c{start.x - 2 + static_cast<int>(rng.below(5U)), start.y - 2 + static_cast<int>(rng.below(5U)),
+                         start.z - 2 + static_cast<int>(rng.below(5U))};
+      if (c.x >= 0 && c.y >= 0 && c.z >= 0 && c.x < kEx && c.y < kEy && c.z < kEz && !g_grid.blocked(c)) goal = c;
+    }
+    if (goal == start) continue;
+    for (int pass = 0; pass < 2; ++pass) {
+      CAPTURE(trial);
+      CAPTURE(pass);
+      const int d = wave_against_reference(wave, g_grid, g_scratch, g_reference, start, goal, pass);
+      mpso::Vec3 free_route[32];
+      const int free_m = d >= 0 ? wave.turning_points(start, goal, free_route, 32) : -1;
+      seeder.begin(g_grid, goal, start, pass);
+      mpso::Vec3 route[32];
+      const int m = seeder.take_route(start, goal, route);
+      CHECK(seeder.proven_unreachable() == (d < 0));
+      retried += seeder.tries() > 1 ? 1 : 0;
+      if (d < 0) {
+        CHECK(m == -1);
+        ++unreachable;
+        continue;
+      }
+      REQUIRE(m >= 0);
+      mpso::Vec3 prev = mpso::cell_centre(start);
+      for (int i = 0; i <= m; ++i) {
+        const mpso::Vec3 next = i < m ? route[i] : mpso::cell_centre(goal);
+        CHECK(free_for_validator(g_grid, prev, next));
+        prev = next;
+      }
+      bool equal = m == free_m;
+      for (int i = 0; equal && i < m; ++i) equal = route[i] == free_route[i];
+      ++routes;
+      same += equal ? 1 : 0;
+    }
+    seeder.reset(&g_scratch);  // forgets the proof for the next trial
+  }
+  // The tube may keep a route from the unbounded wave's; on these worlds it
+  // seldom does (the traced route keeps near the segment).
+  CHECK(routes > 80);
+  CHECK(same * 10 >= routes * 9);
+  CHECK(unreachable > 10);
+  CHECK(retried > 10);
 }

@@ -6,7 +6,11 @@
 # summary and the SVG). At every limit the exit status is 2 with one line on
 # stderr, or 127 from the loader (too little to start), until the run's own 0;
 # never an abort (134), a crash, or 1 (the old "internal error"). Some limit
-# must give "out of memory", or the sweep missed the point.
+# must give "out of memory", or the sweep missed the point. The sweep starts
+# 8 MB above the binary's own static image (its text, data and bss, `size`;
+# the 8 MB for the loader, the C library and the stack): with less the kernel
+# cannot map the program and kills it before its first instruction (SIGSEGV,
+# exit 139), which says nothing about mpso-plan.
 #   oom_sweep.sh PLAN WORK
 set -uo pipefail
 plan=$1 work=$2
@@ -24,7 +28,9 @@ json.dump(d, open(sys.argv[2], "w"), ensure_ascii=False)' "$(dirname "$0")/../..
 sweep() {  # LABEL CMD...
   local label=$1; shift
   local oom=0 ok=0 kb rc
-  for ((kb = 100000; ok == 0 && kb <= 2000000; kb += 10000)); do
+  local image
+  image=$(size "$1" | awk 'NR == 2 { print $4 }') || fail "size $1"
+  for ((kb = ((image / 1024 + 8192) / 10000 + 1) * 10000; ok == 0 && kb <= 2000000; kb += 10000)); do
     ( ulimit -v "$kb"; exec "$@" ) > /dev/null 2> "$dir/err"
     rc=$?
     case $rc in

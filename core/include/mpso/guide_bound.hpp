@@ -2,7 +2,10 @@
 // k, only the cells c with k + h(c, S) <= limit, S the start and h the wave's
 // own lower bound of a distance (city-block for face moves, chessboard for
 // 26 moves). A bounded-cost breadth-first search, as in iterative deepening
-// A* (Korf 1985), one bound per wave and every layer still bit-parallel.
+// A* (Korf 1985), one bound per wave and every layer still bit-parallel. The
+// wave applies it to whole row words (a word is computed when one of its
+// cells meets it), which keeps a superset of those cells: all that follows
+// holds for any superset that shrinks from layer to layer.
 //
 // Why the route does not change: a cell on a shortest route from G to S has
 // d(G, c) + h(c, S) <= d(G, c) + d(c, S) = d(G, S), so with limit >= d(G, S)
@@ -17,6 +20,10 @@
 // What it proves: a wave that stopped growing without withholding a cell
 // (pruned() false) searched everything the unbounded wave searches; only such
 // a wave proves the goal unreachable.
+//
+// The tube (WaveBound::tube) is a region, not a bound: a wave kept to it
+// finds the shortest route inside it, which may be longer than the unbounded
+// wave's or missing, so a wave it withheld cells from proves nothing either.
 //
 // Where its labels can lie: d(G, c) >= h(G, c), so h(G, c) + h(c, S) <= limit
 // holds for every labelled cell (up to a word's width along x), a box around
@@ -33,6 +40,11 @@ namespace mpso {
 struct WaveBound {
   Cell start{0, 0, 0};
   std::uint32_t limit = 0;
+  // > 0: also only the cells of a tube around the segment from the goal to
+  // the start, `tube` cells across on each side along the two axes other
+  // than its longest (GuideWave::in_tube). A route that leaves it is not
+  // found: the caller widens the tube like the limit.
+  std::int32_t tube = 0;
 };
 
 namespace guide_bound_detail {

@@ -35,9 +35,16 @@
 // per mark word each (16 bits up to 2^21 row words, 256^3 included: 1/32 of
 // a plane for both lists; else 32 bits, 1/16).
 //
+// A bound (guide_bound.hpp) keeps a wave to the cells a route of a given
+// length, or a tube around the segment from the goal to the start, can use:
+// the same layers, over fewer words, so E below becomes the words of the
+// bound's box (label_box()). Every word the bound withholds is one that
+// would have been computed anyway: it costs one comparison more.
+//
 // Work (A = the words the last layer labelled cells in, E = the extent's row
-// words): begin() clears the scratch (the capacity's two planes and marks).
-// One grow() (one layer, one unit of work) visits at most 15 A mark and row
+// words, or the bound's box's): begin() clears the box the last wave could
+// label (the scratch's `dirty`, all of it when that wave was left half
+// grown). One grow() (one layer, one unit of work) visits at most 15 A mark and row
 // words for a face wave (A active mark words, 7 A candidate marks, 7 A
 // candidate words computed from the label and occupancy words of the rows
 // around them), 67 A for 26 moves (A + 3 A + 9 A through the three
@@ -121,7 +128,17 @@ class GuideWave {
     has_bound_ = bound != nullptr;
     pruned_ = false;
     if (has_bound_) bound_ = *bound;
-    clear_scratch(has_bound_ ? box_intersection(allowed, label_box(bound_, goal, moves == GuideMoves::kAll, Plane::kWordBits)) : allowed);
+    CellBox labels = allowed;
+    if (has_bound_) {
+      labels = box_intersection(labels, label_box(bound_, goal, moves == GuideMoves::kAll, Plane::kWordBits));
+      if (bound_.tube > 0) {
+        begin_tube(goal);
+        // (whole words pass: a labelled cell may lie a word's width past the tube along x)
+        const std::int32_t t = bound_.tube;
+        labels = box_intersection(labels, box_around(goal, bound_.start, Cell{t + Plane::kWordBits - 1, t, t}));
+      }
+    }
+    clear_scratch(labels);
     const std::size_t g = Plane::bit_index(goal.x, goal.y, goal.z);
     set_label(g, 1);
     active_count_ = 0;
@@ -399,8 +416,63 @@ class GuideWave {
     const std::int32_t dx = s.x < x0 ? x0 - s.x : s.x > x0 + kTop ? s.x - x0 - kTop : 0;
     const std::int32_t dy = y > s.y ? y - s.y : s.y - y;
     const std::int32_t dz = z > s.z ? z - s.z : s.z - z;
-    if (moves_ == GuideMoves::kAll) return dx <= reach && dy <= reach && dz <= reach;
-    return dx + dy + dz <= reach;
+    const bool near = moves_ == GuideMoves::kAll ? dx <= reach && dy <= reach && dz <= reach : dx + dy + dz <= reach;
+    return near && (bound_.tube <= 0 || in_tube(w, y, z));
+  }
+
+  // The tube: with a = the longest axis of d = start - goal, a cell c is in
+  // it when c_a lies within `tube` of the segment's span along a and, for
+  // the two other axes b, |(c_b - g_b) d_a - (c_a - g_a) d_b| <= tube |d_a|
+  // (c_b within `tube` of the segment's point at c_a). Linear in x, so a
+  // word holds such a cell along each b when the values at its two ends
+  // straddle the band (a superset: the two b need not meet at one x).
+  void begin_tube(const Cell& goal) {
+    const Cell& s = bound_.start;
+    tube_goal_ = goal;
+    const std::int64_t d[3] = {s.x - goal.x, s.y - goal.y, s.z - goal.z};
+    const auto mag = [](std::int64_t v) { return v < 0 ? -v : v; };
+    tube_axis_ = mag(d[0]) >= mag(d[1]) && mag(d[0]) >= mag(d[2]) ? 0 : mag(d[1]) >= mag(d[2]) ? 1 : 2;
+    tube_band_ = static_cast<std::int64_t>(bound_.tube) * mag(d[tube_axis_]);
+    const std::int32_t a_lo = tube_axis_ == 0 ? (s.x < goal.x ? s.x : goal.x) : tube_axis_ == 1 ? (s.y < goal.y ? s.y : goal.y) : (s.z < goal.z ? s.z : goal.z);
+    const std::int32_t a_hi = tube_axis_ == 0 ? (s.x > goal.x ? s.x : goal.x) : tube_axis_ == 1 ? (s.y > goal.y ? s.y : goal.y) : (s.z > goal.z ? s.z : goal.z);
+    seg_lo_ = a_lo;
+    seg_hi_ = a_hi;
+    tube_lo_ = a_lo - bound_.tube;
+    tube_hi_ = a_hi + bound_.tube;
+  }
+  bool in_tube(int w, int y, int z) const {
+    std::int32_t x0 = w * Plane::kWordBits;
+    std::int32_t x1 = x0 + kTop;
+    if (tube_axis_ == 0) {
+      x0 = x0 > tube_lo_ ? x0 : tube_lo_;
+      x1 = x1 < tube_hi_ ? x1 : tube_hi_;
+      if (x0 > x1) return false;
+    } else {
+      const std::int32_t ca = tube_axis_ == 1 ? y : z;
+      if (ca < tube_lo_ || ca > tube_hi_) return false;
+    }
+    const Cell& s = bound_.start;
+    const Cell& g = tube_goal_;
+    const std::int64_t d[3] = {s.x - g.x, s.y - g.y, s.z - g.z};
+    const std::int64_t da = d[tube_axis_];
+    // Past the segment's ends the band is that of its end point (c_a clamped
+    // to the span), so the tube stays inside the box of its ends grown by it.
+    const auto on_segment = [this](std::int32_t v) { return v < seg_lo_ ? seg_lo_ : v > seg_hi_ ? seg_hi_ : v; };
+    for (int b = 0; b < 3; ++b) {
+      if (b == tube_axis_) continue;
+      // f(c) = (c_b - g_b) d_a - (c_a - g_a) d_b at the word's two ends.
+      std::int64_t f[2];
+      for (int e = 0; e < 2; ++e) {
+        std::int32_t c[3] = {e == 0 ? x0 : x1, y, z};
+        c[tube_axis_] = on_segment(c[tube_axis_]);
+        f[e] = static_cast<std::int64_t>(c[b] - (b == 0 ? g.x : b == 1 ? g.y : g.z)) * da -
+               static_cast<std::int64_t>(c[tube_axis_] - (tube_axis_ == 0 ? g.x : tube_axis_ == 1 ? g.y : g.z)) * d[b];
+      }
+      const std::int64_t lo = f[0] < f[1] ? f[0] : f[1];
+      const std::int64_t hi = f[0] < f[1] ? f[1] : f[0];
+      if (hi < -tube_band_ || lo > tube_band_) return false;
+    }
+    return true;
   }
 
   // Clears what the last wave may have left, then notes where this one may
@@ -626,6 +698,13 @@ class GuideWave {
   bool has_bound_ = false;
   bool pruned_ = false;
   WaveBound bound_{};
+  Cell tube_goal_{0, 0, 0};  // the tube (begin_tube): its longest axis, its span along it, its band
+  int tube_axis_ = 0;
+  std::int32_t seg_lo_ = 0;
+  std::int32_t tube_lo_ = 0;
+  std::int32_t seg_hi_ = 0;
+  std::int32_t tube_hi_ = 0;
+  std::int64_t tube_band_ = 0;
   int first_word_ = 0;  // the first and last word of a row it may label, and their cells
   Word first_mask_ = 0U;
   int last_word_ = 0;

@@ -44,9 +44,11 @@ class GuideSeeder {
   // Starts pass 0 (face moves) or 1 (26 moves) from the goal towards the
   // start; with a region, the wave labels only its cells (GuideWave::begin).
   // The wave is bounded by a limit on the route's length a little above the
-  // start's lower-bound distance (guide_bound.hpp); a wave that does not
-  // reach the start within it is begun again with four times the slack,
-  // then unbounded, so that only a wave that withheld nothing ends it.
+  // start's lower-bound distance and kept to a tube around the segment from
+  // the goal to the start (guide_bound.hpp); a wave that does not reach the
+  // start is begun again with four times the slack and the tube's width,
+  // until one reaches it or withheld nothing: only that one ends the search
+  // (a proof that the goal is unreachable).
   void begin(const Grid& grid, const Cell& goal, const Cell& start, int pass, const CellBox* region = nullptr) {
     tried_ = true;
     pass_ = pass;
@@ -55,11 +57,12 @@ class GuideSeeder {
     start_ = start;
     has_region_ = region != nullptr;
     if (has_region_) region_ = *region;
+    tries_ = 0;
     const std::uint32_t h = lower_bound_distance(goal, start, pass == 1);
     slack_ = kFirstSlack + h / kSlackShare;
-    corridor_ = pass == 1 ? slack_ : 0U;
-    if (first_box_holds_half()) {
-      corridor_ = 0U;  // the bound would save little: the wave's first try is unbounded
+    tube_ = slack_;
+    if (first_box_holds_quarter()) {
+      tube_ = 0U;  // the bound would save little: the wave's first try is unbounded
       slack_ = kUnbounded;
     }
     begin_wave();
@@ -76,9 +79,9 @@ class GuideSeeder {
     if (!tracing_) {
       if (wave_.grow(start)) return true;
       if (!wave_.reached_start()) {
-        if (!wave_.pruned() && corridor_ == 0U) return false;
+        if (!wave_.pruned() && tube_ == 0U) return false;
         slack_ = slack_ > kUnbounded / kGrowth ? kUnbounded : slack_ * kGrowth;
-        corridor_ = corridor_ > kUnbounded / kGrowth ? kUnbounded : corridor_ * kGrowth;
+        tube_ = tube_ > kUnbounded / kGrowth ? kUnbounded : tube_ * kGrowth;
         begin_wave();
         return true;
       }
@@ -137,6 +140,8 @@ class GuideSeeder {
   }
 
   bool proven_unreachable() const { return unreachable_; }
+  // Waves begun since the last begin(): 1 when the first bound and tube held.
+  int tries() const { return tries_; }
   // Most turning points of any route taken so far.
   int needed_waypoints() const { return needed_; }
   // A route had more turning points than MaxWaypoints: it was trimmed and may collide.
@@ -144,55 +149,58 @@ class GuideSeeder {
 
  private:
   // The first wave's slack over the lower-bound distance h: kFirstSlack +
-  // h / kSlackShare layers. Past kUnbounded the wave has no bound.
+  // h / kSlackShare layers, and its tube as many cells across; each try
+  // after one that did not reach the start has kGrowth times both. Past
+  // kUnbounded the wave has no bound; a tube whose box holds the extent is
+  // dropped.
   static constexpr std::uint32_t kFirstSlack = 2U;
   static constexpr std::uint32_t kSlackShare = 32U;
   static constexpr std::uint32_t kUnbounded = std::uint32_t{1} << 26;
-  static constexpr std::uint32_t kGrowth = 4U;  // each try's slack and corridor over the last
+  static constexpr std::uint32_t kGrowth = 4U;
 
-  // The 26-move wave is also kept to a corridor, the box of the start and
-  // the goal grown by as many cells as its slack: under the chessboard
-  // bound every cell of the double cone between them is on some shortest
-  // route, far more than the route needs. The corridor grows with the
-  // slack until it holds the extent (then there is none).
-  // Where the first try may label (the face wave's bound box, the 26-move
-  // wave's corridor) holds at least half of the extent's cells: a small
-  // world, or a route across it. The bound then saves little, and a wave
-  // that needs a longer route than its first bound (paper-env2's 26-move
-  // wave: 30 moves where the chessboard distance is 21) costs more in its
-  // tries than one unbounded wave, so the first try is unbounded.
-  bool first_box_holds_half() const {
+  // The box of the start and the goal grown by the tube, in the extent.
+  CellBox tube_box() const {
     const Cell e = grid_->extent();
-    const CellBox whole{{0, 0, 0}, {e.x - 1, e.y - 1, e.z - 1}};
-    const auto m = static_cast<std::int32_t>(corridor_);
-    const WaveBound first{start_, lower_bound_distance(goal_, start_, false) + slack_};
-    const CellBox box = box_intersection(
-        pass_ == 1 ? box_around(start_, goal_, Cell{m, m, m}) : label_box(first, goal_, false, 1), whole);
-    const auto cells = [](const CellBox& b) {
-      return static_cast<std::uint64_t>(b.max.x - b.min.x + 1) * static_cast<std::uint64_t>(b.max.y - b.min.y + 1) *
-             static_cast<std::uint64_t>(b.max.z - b.min.z + 1);
-    };
-    return 2U * cells(box) >= cells(whole);
+    const auto m = static_cast<std::int32_t>(tube_);
+    return box_intersection(box_around(start_, goal_, Cell{m, m, m}), CellBox{{0, 0, 0}, {e.x - 1, e.y - 1, e.z - 1}});
+  }
+  static std::uint64_t cells(const CellBox& b) {
+    return static_cast<std::uint64_t>(b.max.x - b.min.x + 1) * static_cast<std::uint64_t>(b.max.y - b.min.y + 1) *
+           static_cast<std::uint64_t>(b.max.z - b.min.z + 1);
   }
 
+  // The first try's tube box holds at least a quarter of the extent's cells:
+  // a small world, or a route across it. The bound then saves less than its
+  // test of every word costs (Cortex-M4F, paper-env2 from the vehicle's cell:
+  // 6.86 M instructions bounded, 6.14 M not), and a wave that needs a longer
+  // route than its first bound (paper-env2's 26-move wave: 30 moves where the
+  // chessboard distance is 21) costs more in its tries than one unbounded
+  // wave, so the first try is unbounded.
+  bool first_box_holds_quarter() const {
+    const Cell e = grid_->extent();
+    return 4U * cells(tube_box()) >= cells(CellBox{{0, 0, 0}, {e.x - 1, e.y - 1, e.z - 1}});
+  }
+
+  // Why a tube: a face wave's cells on a shortest route fill the box of the
+  // start and the goal (every monotone staircase is one), and a 26-move
+  // wave's the double cone between them, while the traced route, which
+  // prefers the step most nearly towards the goal, keeps near the segment.
+  // On Moving AI A1 the tube takes a 392-cell row's face wave from 235 ms to
+  // 28 ms; on 64^3 cities it changes no length the bench reports.
   void begin_wave() {
+    ++tries_;
     const GuideMoves moves = pass_ == 0 ? GuideMoves::kFaces : GuideMoves::kAll;
-    const WaveBound bound{start_, lower_bound_distance(goal_, start_, pass_ == 1) + slack_};
-    CellBox region = region_;
-    bool bounded = has_region_;
-    if (corridor_ != 0U) {
+    WaveBound bound{start_, lower_bound_distance(goal_, start_, pass_ == 1) + slack_};
+    if (tube_ != 0U) {
       const Cell e = grid_->extent();
-      const auto m = static_cast<std::int32_t>(corridor_);
-      const CellBox c = box_around(start_, goal_, Cell{m, m, m});
-      if (c.min.x <= 0 && c.min.y <= 0 && c.min.z <= 0 && c.max.x >= e.x - 1 && c.max.y >= e.y - 1 &&
-          c.max.z >= e.z - 1) {
-        corridor_ = 0U;
+      if (cells(tube_box()) == cells(CellBox{{0, 0, 0}, {e.x - 1, e.y - 1, e.z - 1}})) {
+        tube_ = 0U;
       } else {
-        region = bounded ? box_intersection(region_, c) : c;
-        bounded = true;
+        bound.tube = static_cast<std::int32_t>(tube_);
       }
     }
-    wave_.begin(*grid_, goal_, *scratch_, moves, bounded ? &region : nullptr, slack_ >= kUnbounded ? nullptr : &bound);
+    wave_.begin(*grid_, goal_, *scratch_, moves, has_region_ ? &region_ : nullptr,
+                slack_ >= kUnbounded && tube_ == 0U ? nullptr : &bound);
     tracing_ = false;
   }
 
@@ -205,7 +213,8 @@ class GuideSeeder {
   Cell start_{0, 0, 0};
   CellBox region_{{0, 0, 0}, {0, 0, 0}};
   std::uint32_t slack_ = 0;
-  std::uint32_t corridor_ = 0;  // the 26-move wave's corridor margin, 0: none
+  std::uint32_t tube_ = 0;  // the tube's width (WaveBound::tube), 0: none
+  int tries_ = 0;
   bool has_region_ = false;
   bool tracing_ = false;  // the wave reached the start; grow() steps the trace
   int pass_ = 0;
