@@ -387,10 +387,11 @@ TEST_CASE("guide seeder: bounded tries give free routes, mostly the unbounded wa
   mpso::GuideWave<Grid> wave;
   mpso::GuideSeeder<Grid, 32> seeder;
   seeder.reset(&g_scratch);
+  seeder.set_min_bounded_words(0U);  // the world is small: bound it all the same
   int routes = 0, same = 0, unreachable = 0, retried = 0;
   for (int trial = 0; trial < 120; ++trial) {
-    // Ends at most 2 cells apart on each axis: their box is under a quarter
-    // of the extent, so the first try is bounded (a larger one is not).
+    // Ends at most 2 cells apart on each axis: a tube and a bound that cut
+    // the world, so that some first tries fall short.
     random_world(g_grid, rng, trial % 4 == 0 ? 0.62F : 0.35F, {kEx, kEy, kEz});
     const mpso::Cell start = random_free_cell(g_grid, rng);
     mpso::Cell goal = start;

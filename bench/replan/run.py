@@ -81,8 +81,8 @@ def table(r, title):
     print()
     print("| case | worlds | replans ok | agree (no path, like the cold plan) | free (independent) | "
           "replan / cold time (median / worst) | length / cold (median / worst) | over the length bar | "
-          "evaluations replan / cold (median) |")
-    print("|---|---|---|---|---|---|---|---|---|")
+          "evaluations replan / cold (median) | ms replan / cold (median) |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for case, name, bar in (("A", "A: 7x7x7 box on the path at 55 %", 1.05),
                             ("B", "B: 3x3x3 box far from the path", 1.01)):
         rs = rows[case]
@@ -94,12 +94,14 @@ def table(r, title):
         ev = [int(x["evaluations"]) for x in ok]
         cev = [int(x["cold_evaluations"]) for x in ok]
         if not t:
-            print(f"| {name} | {len(rs)} | {len(ok)} | {len(agree)} | {len(free)} | - | - | - | - |")
+            print(f"| {name} | {len(rs)} | {len(ok)} | {len(agree)} | {len(free)} | - | - | - | - | - |")
             continue
         over = sum(1 for v in ln if v > bar)
         print(f"| {name} | {len(rs)} | {len(ok)} | {len(agree)} | {len(free)} | "
               f"{statistics.median(t):.3f} / {max(t):.3f} | {statistics.median(ln):.3f} / {max(ln):.3f} | "
-              f"{over} over {bar} | {statistics.median(ev):.0f} / {statistics.median(cev):.0f} |")
+              f"{over} over {bar} | {statistics.median(ev):.0f} / {statistics.median(cev):.0f} | "
+              f"{statistics.median(float(x['replan_ms']) for x in ok):.3f} / "
+              f"{statistics.median(float(x['cold_ms']) for x in ok):.3f} |")
     sys.exit(r.returncode)
 
 

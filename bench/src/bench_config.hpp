@@ -35,6 +35,7 @@ struct Config {
   int walls_max_edge = 64;   // walls at 128^3 cost Theta* minutes per world
   int sealed_max_edge = 64;  // a sealed goal makes the grid searches fill the whole world
   int movingai_stride = 100;  // every K-th row; 0 = skip
+  int movingai_first = 0;     // the first row sampled
   int movingai_limit = 0;     // at most this many rows (0 = all sampled)
   double movingai_max_optimal = 0.0;  // only rows up to this optimal length (0 = all)
   std::vector<int> scaling_sizes{25, 32, 48, 64, 96, 128, 192, 256};

@@ -66,6 +66,7 @@ int parse_command_line(int argc, char** argv, Config& cfg) {
   count("--sealed-max-edge", cfg.sealed_max_edge, "largest edge for sealed worlds", "E", 1024);
   CLI::Option* o_stride =
       count("--movingai-stride", cfg.movingai_stride, "every K-th A1 row, 0 = none", "K", 1000000000);
+  count("--movingai-first", cfg.movingai_first, "the first A1 row sampled (then every K-th)", "ROW", 1000000000);
   CLI::Option* o_limit =
       count("--movingai-limit", cfg.movingai_limit, "at most N A1 rows, 0 = all sampled", "N", 1000000000);
   CLI::Option* o_optimal = real("--movingai-max-optimal", cfg.movingai_max_optimal,

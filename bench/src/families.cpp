@@ -70,7 +70,8 @@ std::string sample_movingai(const Config& cfg, MovingAiSample& sample) {
   if (e.empty()) e = mpso_host::load_movingai_rows(map + ".3dscen", map, sample.map.extent, sample.rows);
   if (!e.empty()) return e;
   const std::vector<mpso_host::MovingAiRow>& rows = sample.rows;
-  for (std::size_t i = 0; i < rows.size(); i += static_cast<std::size_t>(cfg.movingai_stride)) {
+  for (std::size_t i = static_cast<std::size_t>(cfg.movingai_first); i < rows.size();
+       i += static_cast<std::size_t>(cfg.movingai_stride)) {
     if (cfg.movingai_limit > 0 && sample.picked.size() >= static_cast<std::size_t>(cfg.movingai_limit)) break;
     if (cfg.movingai_max_optimal > 0.0 && rows[i].optimal > cfg.movingai_max_optimal) continue;
     sample.picked.push_back(i);

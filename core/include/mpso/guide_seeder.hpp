@@ -12,6 +12,7 @@
 // whole route.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "mpso/cell.hpp"
@@ -61,8 +62,8 @@ class GuideSeeder {
     const std::uint32_t h = lower_bound_distance(goal, start, pass == 1);
     slack_ = kFirstSlack + h / kSlackShare;
     tube_ = slack_;
-    if (first_box_holds_quarter()) {
-      tube_ = 0U;  // the bound would save little: the wave's first try is unbounded
+    if (extent_words() < min_bounded_words_) {
+      tube_ = 0U;  // a small world: its first try is unbounded (see kMinBoundedWords)
       slack_ = kUnbounded;
     }
     begin_wave();
@@ -139,6 +140,10 @@ class GuideSeeder {
     return trace_.points;
   }
 
+  // Worlds of fewer row words than this are searched by unbounded waves
+  // (kMinBoundedWords; 0: every wave bounded, as the tests of the tries need).
+  void set_min_bounded_words(std::size_t words) { min_bounded_words_ = words; }
+
   bool proven_unreachable() const { return unreachable_; }
   // Waves begun since the last begin(): 1 when the first bound and tube held.
   int tries() const { return tries_; }
@@ -157,6 +162,12 @@ class GuideSeeder {
   static constexpr std::uint32_t kSlackShare = 32U;
   static constexpr std::uint32_t kUnbounded = std::uint32_t{1} << 26;
   static constexpr std::uint32_t kGrowth = 4U;
+  // Below 4,096 row words (32^3 cells) a whole wave costs less than the
+  // bounded tries: its bound is tested at every word, and a wave whose route
+  // is much longer than its lower bound needs several (Cortex-M4F, paper-env2
+  // from the vehicle's cell: 6.86 M instructions bounded, 6.14 M not; its
+  // 26-move route is 30 moves where the chessboard distance is 21).
+  static constexpr std::size_t kMinBoundedWords = 4096U;
 
   // The box of the start and the goal grown by the tube, in the extent.
   CellBox tube_box() const {
@@ -169,16 +180,10 @@ class GuideSeeder {
            static_cast<std::uint64_t>(b.max.z - b.min.z + 1);
   }
 
-  // The first try's tube box holds at least a quarter of the extent's cells:
-  // a small world, or a route across it. The bound then saves less than its
-  // test of every word costs (Cortex-M4F, paper-env2 from the vehicle's cell:
-  // 6.86 M instructions bounded, 6.14 M not), and a wave that needs a longer
-  // route than its first bound (paper-env2's 26-move wave: 30 moves where the
-  // chessboard distance is 21) costs more in its tries than one unbounded
-  // wave, so the first try is unbounded.
-  bool first_box_holds_quarter() const {
+  // The extent's row words (E in core/README.md's bounds).
+  std::size_t extent_words() const {
     const Cell e = grid_->extent();
-    return 4U * cells(tube_box()) >= cells(CellBox{{0, 0, 0}, {e.x - 1, e.y - 1, e.z - 1}});
+    return static_cast<std::size_t>((e.x + 31) / 32) * static_cast<std::size_t>(e.y) * static_cast<std::size_t>(e.z);
   }
 
   // Why a tube: a face wave's cells on a shortest route fill the box of the
@@ -215,6 +220,7 @@ class GuideSeeder {
   std::uint32_t slack_ = 0;
   std::uint32_t tube_ = 0;  // the tube's width (WaveBound::tube), 0: none
   int tries_ = 0;
+  std::size_t min_bounded_words_ = kMinBoundedWords;
   bool has_region_ = false;
   bool tracing_ = false;  // the wave reached the start; grow() steps the trace
   int pass_ = 0;
