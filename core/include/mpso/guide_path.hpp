@@ -410,7 +410,7 @@ class GuideWave {
   // (city-block: the row's y and z offsets use up part of the reach;
   // chessboard: they must fit it). Whole words: a superset of the bound's
   // cells keeps every cell of a shortest route too, at a compare a word.
-  bool within_bound(int w, int y, int z, std::int32_t reach) const {
+  [[gnu::noinline]] bool within_bound(int w, int y, int z, std::int32_t reach) const {
     const Cell& s = bound_.start;
     const std::int32_t x0 = w * Plane::kWordBits;
     const std::int32_t dx = s.x < x0 ? x0 - s.x : s.x > x0 + kTop ? s.x - x0 - kTop : 0;
