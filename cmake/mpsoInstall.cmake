@@ -5,7 +5,7 @@
 #   cmake --install <build> --prefix <prefix> --component development  headers, libmpso_c.a, lib/cmake/mpso
 #   cmake --install <build> --prefix <prefix> --component tools        bin/mpso-plan, mpso-convert, mpso-worldgen
 #
-# Then find_package(mpso 0.3 REQUIRED) with <prefix> in CMAKE_PREFIX_PATH, or
+# Then find_package(mpso 0.4 REQUIRED) with <prefix> in CMAKE_PREFIX_PATH, or
 # with mpso_DIR=<build> straight from a build tree (export() below).
 # Version compatibility: SameMinorVersion while the major version is 0 (every
 # 0.x minor release may change the API), SameMajorVersion from 1.0 on.

@@ -1,6 +1,6 @@
 # The project's version has one home: core/include/mpso/version.hpp (a plain C
 # header, so builds without CMake have it too). This reads its three numbers
-# into MPSO_VERSION (e.g. 0.3.0) for project(VERSION ...); included before
+# into MPSO_VERSION (e.g. 0.4.0) for project(VERSION ...); included before
 # project() by the top-level CMakeLists.txt.
 file(STRINGS "${CMAKE_CURRENT_LIST_DIR}/../core/include/mpso/version.hpp" _mpso_version_lines
      REGEX "^#define MPSO_VERSION_(MAJOR|MINOR|PATCH) +[0-9]+ *$")

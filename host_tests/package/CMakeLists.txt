@@ -1,6 +1,6 @@
 # The package (label package; host builds with MPSO_INSTALL): this build
 # installed into a prefix, a separate project (consumer/) built and run against
-# it with find_package(mpso 0.3 REQUIRED) and against this build tree, a
+# it with find_package(mpso 0.4 REQUIRED) and against this build tree, a
 # version it must refuse, the installed mpso-plan run from the prefix, and the
 # same consumer using add_subdirectory() of the repository (none of our tests
 # or tools) and of core/ alone (Eigen found by core/ itself).
@@ -33,8 +33,8 @@ set_tests_properties(package_find_package_prefix PROPERTIES FIXTURES_REQUIRED mp
 add_test(NAME package_find_package_build_tree
   COMMAND ${CMAKE_COMMAND} ${consumer} -DMODE=package -DMPSO_DIR=${PROJECT_BINARY_DIR} -DTOOLS=${tools}
           -DBINARY=${work}/consumer-build-tree ${run})
-# 0.x: a minor version is a new API (SameMinorVersion), so 0.4 and 0.2 are refused.
-foreach(request 0.4 0.2)
+# 0.x: a minor version is a new API (SameMinorVersion), so 0.5 and 0.3 are refused.
+foreach(request 0.5 0.3)
   string(REPLACE "." "_" r ${request})
   add_test(NAME package_refuses_version_${r}
     COMMAND ${CMAKE_COMMAND} ${consumer} -DMODE=package -DPREFIX=${prefix} -DREQUEST=${request}

@@ -2,7 +2,7 @@
 #   cmake -DMODE=package|subdirectory|core -DCONSUMER=<its source> -DBINARY=<build dir>
 #         -DSOURCE_DIR=<the repository> -DGENERATOR=... -DC_COMPILER=... -DCXX_COMPILER=...
 #         -DBUILD_TYPE=... [-DC_FLAGS=... -DCXX_FLAGS=... -DLINKER_FLAGS=...]
-#         [-DPREFIX=<install prefix> | -DMPSO_DIR=<build tree>] [-DREQUEST=0.3] [-DTOOLS=ON]
+#         [-DPREFIX=<install prefix> | -DMPSO_DIR=<build tree>] [-DREQUEST=0.4] [-DTOOLS=ON]
 #         [-DEXPECT_CONFIGURE_FAILURE=<regex>] -P run_consumer.cmake
 # subdirectory mode also checks that the consumer's CTest has only its own
 # test and that no mpso program was built or installed.

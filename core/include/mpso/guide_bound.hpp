@@ -84,4 +84,112 @@ constexpr CellBox label_box(const WaveBound& b, const Cell& goal, bool chessboar
                          grow(abs_diff(goal.z, b.start.z))});
 }
 
+// The bound as a wave tests it (GuideWave::grow): a row word at a time, the
+// word's cells x0..x1 of row (y, z).
+class BoundTest {
+ public:
+  void begin(const WaveBound& b, const Cell& goal, bool chessboard) {
+    b_ = b;
+    goal_ = goal;
+    chessboard_ = chessboard;
+    if (b.tube > 0) begin_tube();
+  }
+
+  // The room of layer `layer`: its cells c need h(c, start) <= reach
+  // (negative: none).
+  std::int32_t reach(std::uint32_t layer) const {
+    const std::int64_t r = static_cast<std::int64_t>(b_.limit) - static_cast<std::int64_t>(layer);
+    constexpr std::int64_t kFar = std::int64_t{1} << 28;  // beyond any grid's distances
+    if (r < 0) return -1;
+    return static_cast<std::int32_t>(r > kFar ? kFar : r);
+  }
+
+  // The word holds a cell within `reach` of the start (city-block: the
+  // row's y and z offsets use up part of the reach; chessboard: they must
+  // fit it), and one in the tube. Whole words: a superset of the bound's
+  // cells keeps every cell of a shortest route too, at a compare a word.
+  // Not inlined: a wave without a bound need not carry it in its loop.
+  [[gnu::noinline]] bool admits(std::int32_t x0, std::int32_t x1, std::int32_t y, std::int32_t z,
+                                std::int32_t reach) const {
+    const Cell& s = b_.start;
+    const std::int32_t dx = s.x < x0 ? x0 - s.x : s.x > x1 ? s.x - x1 : 0;
+    const std::int32_t dy = y > s.y ? y - s.y : s.y - y;
+    const std::int32_t dz = z > s.z ? z - s.z : s.z - z;
+    const bool near = chessboard_ ? dx <= reach && dy <= reach && dz <= reach : dx + dy + dz <= reach;
+    return near && (b_.tube <= 0 || in_tube(x0, x1, y, z));
+  }
+
+  // The box every labelled cell lies in (label_box() below, and the tube's
+  // box: whole words pass, so a labelled cell may lie up to a word's width
+  // past the tube along x).
+  CellBox label_box(int word_bits) const;
+
+ private:
+  // The tube: with a = the longest axis of d = start - goal, a cell c is in
+  // it when c_a lies within `tube` of the segment's span along a and, for
+  // the two other axes b, |(c_b - g_b) d_a - (c'_a - g_a) d_b| <= tube |d_a|,
+  // c'_a = c_a clamped to the span (c_b within `tube` of the segment's point
+  // at c_a, or of its end past it). Linear in x, so a word holds such a cell
+  // along each b when the values at its two ends straddle the band (a
+  // superset: the two b need not meet at one x).
+  void begin_tube() {
+    const std::int32_t s[3] = {b_.start.x, b_.start.y, b_.start.z};
+    const std::int32_t g[3] = {goal_.x, goal_.y, goal_.z};
+    for (int k = 0; k < 3; ++k) {
+      d_[k] = static_cast<std::int64_t>(s[k]) - g[k];
+      g_[k] = g[k];
+    }
+    const auto mag = [](std::int64_t v) { return v < 0 ? -v : v; };
+    axis_ = mag(d_[0]) >= mag(d_[1]) && mag(d_[0]) >= mag(d_[2]) ? 0 : mag(d_[1]) >= mag(d_[2]) ? 1 : 2;
+    band_ = static_cast<std::int64_t>(b_.tube) * mag(d_[axis_]);
+    seg_lo_ = s[axis_] < g[axis_] ? s[axis_] : g[axis_];
+    seg_hi_ = s[axis_] < g[axis_] ? g[axis_] : s[axis_];
+  }
+
+  bool in_tube(std::int32_t x0, std::int32_t x1, std::int32_t y, std::int32_t z) const {
+    const std::int32_t lo = seg_lo_ - b_.tube;
+    const std::int32_t hi = seg_hi_ + b_.tube;
+    if (axis_ == 0) {
+      x0 = x0 > lo ? x0 : lo;
+      x1 = x1 < hi ? x1 : hi;
+      if (x0 > x1) return false;
+    } else {
+      const std::int32_t ca = axis_ == 1 ? y : z;
+      if (ca < lo || ca > hi) return false;
+    }
+    for (int b = 0; b < 3; ++b) {
+      if (b == axis_) continue;
+      std::int64_t f[2];  // f(c) at the word's two ends
+      for (int e = 0; e < 2; ++e) {
+        std::int32_t c[3] = {e == 0 ? x0 : x1, y, z};
+        c[axis_] = c[axis_] < seg_lo_ ? seg_lo_ : c[axis_] > seg_hi_ ? seg_hi_ : c[axis_];
+        f[e] = (c[b] - g_[b]) * d_[axis_] - (c[axis_] - g_[axis_]) * d_[b];
+      }
+      const std::int64_t f_lo = f[0] < f[1] ? f[0] : f[1];
+      const std::int64_t f_hi = f[0] < f[1] ? f[1] : f[0];
+      if (f_hi < -band_ || f_lo > band_) return false;
+    }
+    return true;
+  }
+
+  WaveBound b_{};
+  Cell goal_{0, 0, 0};
+  bool chessboard_ = false;
+  int axis_ = 0;  // the tube (begin_tube): its longest axis, its span along it, its band
+  std::int32_t seg_lo_ = 0;
+  std::int32_t seg_hi_ = 0;
+  std::int64_t band_ = 0;
+  std::int64_t d_[3] = {0, 0, 0};
+  std::int64_t g_[3] = {0, 0, 0};
+};
+
+inline CellBox BoundTest::label_box(int word_bits) const {
+  CellBox box = mpso::label_box(b_, goal_, chessboard_, word_bits);
+  if (b_.tube > 0) {
+    const std::int32_t t = b_.tube;
+    box = box_intersection(box, box_around(goal_, b_.start, Cell{t + word_bits - 1, t, t}));
+  }
+  return box;
+}
+
 }  // namespace mpso

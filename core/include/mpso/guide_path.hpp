@@ -122,23 +122,13 @@ class GuideWave {
     extent_ = grid.extent();
     const CellBox whole{{0, 0, 0}, {extent_.x - 1, extent_.y - 1, extent_.z - 1}};
     bounded_ = region != nullptr;
-    const CellBox allowed = bounded_ ? box_intersection(*region, whole) : whole;
-    lo_ = allowed.min;
-    hi_ = allowed.max;
+    const CellBox room = bounded_ ? box_intersection(*region, whole) : whole;
+    lo_ = room.min;
+    hi_ = room.max;
     has_bound_ = bound != nullptr;
     pruned_ = false;
-    if (has_bound_) bound_ = *bound;
-    CellBox labels = allowed;
-    if (has_bound_) {
-      labels = box_intersection(labels, label_box(bound_, goal, moves == GuideMoves::kAll, Plane::kWordBits));
-      if (bound_.tube > 0) {
-        begin_tube(goal);
-        // (whole words pass: a labelled cell may lie a word's width past the tube along x)
-        const std::int32_t t = bound_.tube;
-        labels = box_intersection(labels, box_around(goal, bound_.start, Cell{t + Plane::kWordBits - 1, t, t}));
-      }
-    }
-    clear_scratch(labels);
+    if (has_bound_) bound_.begin(*bound, goal, moves == GuideMoves::kAll);
+    clear_scratch(has_bound_ ? box_intersection(room, bound_.label_box(Plane::kWordBits)) : room);
     const std::size_t g = Plane::bit_index(goal.x, goal.y, goal.z);
     set_label(g, 1);
     active_count_ = 0;
@@ -167,7 +157,7 @@ class GuideWave {
     const std::size_t candidates = candidates_around_active(visits);
     const Word lx = (from & 1U) != 0U ? Word{0} : ~Word{0};  // label `from` = (low ^ lx) & (high ^ hx)
     const Word hx = (from & 2U) != 0U ? Word{0} : ~Word{0};
-    const std::int32_t reach = bound_reach();
+    const std::int32_t reach = has_bound_ ? bound_.reach(layer_ + 1U) : 0;
     bool grew = false;
     // Labels written in this pass carry `to`, never `from`, so a word updated
     // before its neighbours does not change what they read as the last layer.
@@ -177,7 +167,7 @@ class GuideWave {
       s_->candidate[m] = 0U;
       ++visits;
       while (bits != 0U) {
-        const std::size_t i = m * 32U + lowest_bit(bits);
+        const std::size_t i = m * 32U + guide_detail::lowest_bit(bits);
         bits &= bits - 1U;
         if (i >= Plane::kWordCount) break;
         ++visits;
@@ -202,7 +192,7 @@ class GuideWave {
         const Word fresh = (moves_ == GuideMoves::kFaces ? face_layer(i, w, y, z, lx, hx)
                                                          : box_layer(i, w, y, z, lx, hx)) & open;
         if (fresh == 0U) continue;
-        if (has_bound_ && !within_bound(w, y, z, reach)) {
+        if (has_bound_ && !bound_.admits(w * Plane::kWordBits, w * Plane::kWordBits + kTop, y, z, reach)) {
           pruned_ = true;
           continue;
         }
@@ -395,85 +385,7 @@ class GuideWave {
     return out;
   }
 
-  // --- the bound and the scratch ------------------------------------------
-
-  // The bound's room for the layer being grown: its cells c need
-  // h(c, start) <= reach (negative: none).
-  std::int32_t bound_reach() const {
-    if (!has_bound_) return 0;
-    const std::int64_t r = static_cast<std::int64_t>(bound_.limit) - static_cast<std::int64_t>(layer_) - 1;
-    constexpr std::int64_t kFar = std::int64_t{1} << 28;  // beyond any grid's distances
-    return static_cast<std::int32_t>(r < 0 ? -1 : r > kFar ? kFar : r);
-  }
-
-  // Word w of row (y, z) holds a cell within `reach` of the bound's start
-  // (city-block: the row's y and z offsets use up part of the reach;
-  // chessboard: they must fit it). Whole words: a superset of the bound's
-  // cells keeps every cell of a shortest route too, at a compare a word.
-  [[gnu::noinline]] bool within_bound(int w, int y, int z, std::int32_t reach) const {
-    const Cell& s = bound_.start;
-    const std::int32_t x0 = w * Plane::kWordBits;
-    const std::int32_t dx = s.x < x0 ? x0 - s.x : s.x > x0 + kTop ? s.x - x0 - kTop : 0;
-    const std::int32_t dy = y > s.y ? y - s.y : s.y - y;
-    const std::int32_t dz = z > s.z ? z - s.z : s.z - z;
-    const bool near = moves_ == GuideMoves::kAll ? dx <= reach && dy <= reach && dz <= reach : dx + dy + dz <= reach;
-    return near && (bound_.tube <= 0 || in_tube(w, y, z));
-  }
-
-  // The tube: with a = the longest axis of d = start - goal, a cell c is in
-  // it when c_a lies within `tube` of the segment's span along a and, for
-  // the two other axes b, |(c_b - g_b) d_a - (c_a - g_a) d_b| <= tube |d_a|
-  // (c_b within `tube` of the segment's point at c_a). Linear in x, so a
-  // word holds such a cell along each b when the values at its two ends
-  // straddle the band (a superset: the two b need not meet at one x).
-  void begin_tube(const Cell& goal) {
-    const Cell& s = bound_.start;
-    tube_goal_ = goal;
-    const std::int64_t d[3] = {s.x - goal.x, s.y - goal.y, s.z - goal.z};
-    const auto mag = [](std::int64_t v) { return v < 0 ? -v : v; };
-    tube_axis_ = mag(d[0]) >= mag(d[1]) && mag(d[0]) >= mag(d[2]) ? 0 : mag(d[1]) >= mag(d[2]) ? 1 : 2;
-    tube_band_ = static_cast<std::int64_t>(bound_.tube) * mag(d[tube_axis_]);
-    const std::int32_t a_lo = tube_axis_ == 0 ? (s.x < goal.x ? s.x : goal.x) : tube_axis_ == 1 ? (s.y < goal.y ? s.y : goal.y) : (s.z < goal.z ? s.z : goal.z);
-    const std::int32_t a_hi = tube_axis_ == 0 ? (s.x > goal.x ? s.x : goal.x) : tube_axis_ == 1 ? (s.y > goal.y ? s.y : goal.y) : (s.z > goal.z ? s.z : goal.z);
-    seg_lo_ = a_lo;
-    seg_hi_ = a_hi;
-    tube_lo_ = a_lo - bound_.tube;
-    tube_hi_ = a_hi + bound_.tube;
-  }
-  bool in_tube(int w, int y, int z) const {
-    std::int32_t x0 = w * Plane::kWordBits;
-    std::int32_t x1 = x0 + kTop;
-    if (tube_axis_ == 0) {
-      x0 = x0 > tube_lo_ ? x0 : tube_lo_;
-      x1 = x1 < tube_hi_ ? x1 : tube_hi_;
-      if (x0 > x1) return false;
-    } else {
-      const std::int32_t ca = tube_axis_ == 1 ? y : z;
-      if (ca < tube_lo_ || ca > tube_hi_) return false;
-    }
-    const Cell& s = bound_.start;
-    const Cell& g = tube_goal_;
-    const std::int64_t d[3] = {s.x - g.x, s.y - g.y, s.z - g.z};
-    const std::int64_t da = d[tube_axis_];
-    // Past the segment's ends the band is that of its end point (c_a clamped
-    // to the span), so the tube stays inside the box of its ends grown by it.
-    const auto on_segment = [this](std::int32_t v) { return v < seg_lo_ ? seg_lo_ : v > seg_hi_ ? seg_hi_ : v; };
-    for (int b = 0; b < 3; ++b) {
-      if (b == tube_axis_) continue;
-      // f(c) = (c_b - g_b) d_a - (c_a - g_a) d_b at the word's two ends.
-      std::int64_t f[2];
-      for (int e = 0; e < 2; ++e) {
-        std::int32_t c[3] = {e == 0 ? x0 : x1, y, z};
-        c[tube_axis_] = on_segment(c[tube_axis_]);
-        f[e] = static_cast<std::int64_t>(c[b] - (b == 0 ? g.x : b == 1 ? g.y : g.z)) * da -
-               static_cast<std::int64_t>(c[tube_axis_] - (tube_axis_ == 0 ? g.x : tube_axis_ == 1 ? g.y : g.z)) * d[b];
-      }
-      const std::int64_t lo = f[0] < f[1] ? f[0] : f[1];
-      const std::int64_t hi = f[0] < f[1] ? f[1] : f[0];
-      if (hi < -tube_band_ || lo > tube_band_) return false;
-    }
-    return true;
-  }
+  // --- the scratch ----------------------------------------------------------
 
   // Clears what the last wave may have left, then notes where this one may
   // label (`next`) and that its marks are in use.
@@ -538,60 +450,21 @@ class GuideWave {
     const std::size_t n = active_count_;
     active_count_ = 0;
     visits += n;
-    // NOLINTNEXTLINE(readability-suspicious-call-argument): the passes alternate source and destination by design
-    if (moves_ == GuideMoves::kFaces) return dilate(active, a_list, n, cand, c_list, kWords > 1 ? 1U : 0U, kRow, kPlane);
-    // NOLINTNEXTLINE(readability-suspicious-call-argument): the passes alternate source and destination by design
-    const std::size_t nx = dilate(active, a_list, n, cand, c_list, kWords > 1 ? 1U : 0U, 0U, 0U);  // along x
+    using guide_detail::dilate_marks;
+    constexpr std::size_t kX = kWords > 1 ? 1U : 0U;
+    // The passes alternate source and destination by design (hence the
+    // NOLINTs of clang-tidy's readability-suspicious-call-argument).
+    if (moves_ == GuideMoves::kFaces) {
+      // NOLINTNEXTLINE(readability-suspicious-call-argument)
+      return dilate_marks(active, a_list, n, cand, c_list, kMarkWords, kX, kRow, kPlane);
+    }
+    // NOLINTNEXTLINE(readability-suspicious-call-argument)
+    const std::size_t nx = dilate_marks(active, a_list, n, cand, c_list, kMarkWords, kX, 0U, 0U);  // along x
     visits += nx;
-    const std::size_t ny = dilate(cand, c_list, nx, active, a_list, kRow, 0U, 0U);  // then y
+    const std::size_t ny = dilate_marks(cand, c_list, nx, active, a_list, kMarkWords, kRow, 0U, 0U);  // then y
     visits += ny;
-    // NOLINTNEXTLINE(readability-suspicious-call-argument): the passes alternate source and destination by design
-    return dilate(active, a_list, ny, cand, c_list, kPlane, 0U, 0U);  // then z
-  }
-
-  // dst |= src and src shifted by +-s1, +-s2, +-s3 bits (0: none), for the
-  // src mark words listed in src_list[0, n); src is cleared on the way. dst
-  // must be all 0 on entry; its list is written, and its length returned.
-  static std::size_t dilate(Word* src, const MarkIndex* src_list, std::size_t n, Word* dst, MarkIndex* dst_list,
-                            std::size_t s1, std::size_t s2, std::size_t s3) {
-    const std::size_t shifts[3] = {s1, s2, s3};
-    std::size_t count = 0;
-    const auto put = [&](std::size_t m, Word v) {
-      if (v == 0U || m >= kMarkWords) return;
-      if (dst[m] == 0U) dst_list[count++] = static_cast<MarkIndex>(m);
-      dst[m] |= v;
-    };
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t m = src_list[k];
-      const Word v = src[m];
-      src[m] = 0U;
-      put(m, v);
-      for (const std::size_t sh : shifts) {
-        if (sh == 0U) continue;
-        const std::size_t q = sh / 32U;
-        const unsigned r = static_cast<unsigned>(sh % 32U);
-        // Up: bit b of word m lands on bit b + sh; down: on bit b - sh
-        // (bits shifted past either end of the marks are dropped).
-        put(m + q, v << r);
-        if (r != 0U) put(m + q + 1U, v >> (32U - r));
-        if (m >= q) put(m - q, v >> r);
-        if (r != 0U && m >= q + 1U) put(m - q - 1U, v << (32U - r));
-      }
-    }
-    return count;
-  }
-
-  static unsigned lowest_bit(Word v) {
-#if defined(__GNUC__) || defined(__clang__)
-    return static_cast<unsigned>(__builtin_ctz(v));
-#else
-    unsigned n = 0;
-    while ((v & 1U) == 0U) {
-      v >>= 1U;
-      ++n;
-    }
-    return n;
-#endif
+    // NOLINTNEXTLINE(readability-suspicious-call-argument)
+    return dilate_marks(active, a_list, ny, cand, c_list, kMarkWords, kPlane, 0U, 0U);  // then z
   }
 
   // --- the route ----------------------------------------------------------
@@ -697,14 +570,7 @@ class GuideWave {
   bool bounded_ = false;
   bool has_bound_ = false;
   bool pruned_ = false;
-  WaveBound bound_{};
-  Cell tube_goal_{0, 0, 0};  // the tube (begin_tube): its longest axis, its span along it, its band
-  int tube_axis_ = 0;
-  std::int32_t seg_lo_ = 0;
-  std::int32_t tube_lo_ = 0;
-  std::int32_t seg_hi_ = 0;
-  std::int32_t tube_hi_ = 0;
-  std::int64_t tube_band_ = 0;
+  BoundTest bound_{};
   int first_word_ = 0;  // the first and last word of a row it may label, and their cells
   Word first_mask_ = 0U;
   int last_word_ = 0;

@@ -12,12 +12,12 @@
 /* Macros, not constexpr: C includes this file and #if reads the numbers. */
 /* NOLINTBEGIN(cppcoreguidelines-macro-usage) */
 #define MPSO_VERSION_MAJOR 0
-#define MPSO_VERSION_MINOR 3
+#define MPSO_VERSION_MINOR 4
 #define MPSO_VERSION_PATCH 0
 
 #define MPSO_VERSION_STRINGIFY_(x) #x
 #define MPSO_VERSION_STRINGIFY(x) MPSO_VERSION_STRINGIFY_(x)
-/* "0.3.0": a string literal made from the three numbers above. */
+/* "0.4.0": a string literal made from the three numbers above. */
 #define MPSO_VERSION_STRING                                                                             \
   MPSO_VERSION_STRINGIFY(MPSO_VERSION_MAJOR) "." MPSO_VERSION_STRINGIFY(MPSO_VERSION_MINOR) "." \
       MPSO_VERSION_STRINGIFY(MPSO_VERSION_PATCH)

@@ -12,7 +12,7 @@ project(mpso_consumer LANGUAGES C CXX)
 include(CTest)
 
 set(MPSO_CONSUMER_MODE "package" CACHE STRING "package, subdirectory or core")
-set(MPSO_CONSUMER_REQUEST "0.3" CACHE STRING "version asked of find_package(mpso)")
+set(MPSO_CONSUMER_REQUEST "0.4" CACHE STRING "version asked of find_package(mpso)")
 option(MPSO_CONSUMER_TOOLS "package mode: also ask for the tools component" OFF)
 set(MPSO_SOURCE_DIR "" CACHE PATH "the mpso repository (subdirectory and core modes)")
 
