@@ -134,6 +134,22 @@ WideGrid g_wide;
 mpso::GuideScratch<WideGrid> g_wide_scratch;
 Reference<WideGrid, kWideEx, kWideEy, kWideEz> g_wide_reference;
 
+// Cells of the grid's extent labelled in `scratch` outside `box`.
+template <class G>
+int labels_outside(const G& grid, const mpso::GuideScratch<G>& scratch, const mpso::CellBox& box) {
+  const mpso::Cell e = grid.extent();
+  int n = 0;
+  for (int z = 0; z < e.z; ++z)
+    for (int y = 0; y < e.y; ++y)
+      for (int x = 0; x < e.x; ++x) {
+        const std::size_t i = G::Plane::bit_index(x, y, z);
+        const bool in = x >= box.min.x && x <= box.max.x && y >= box.min.y && y <= box.max.y && z >= box.min.z &&
+                        z <= box.max.z;
+        n += !in && (scratch.low.get(i) || scratch.high.get(i)) ? 1 : 0;
+      }
+  return n;
+}
+
 // A wave of `kind` (0: face moves, 1: all 26) from `goal` grown to `start`,
 // against the reference BFS: the start reached exactly when the reference
 // reaches it, in as many layers as its distance. The reference's distance,
@@ -150,34 +166,8 @@ int wave_against_reference(mpso::GuideWave<G>& wave, const G& grid, mpso::GuideS
   grow_to_end(wave, grid, start);
   REQUIRE(wave.reached_start() == (expected >= 0));
   if (expected >= 0) CHECK(wave.layers() == static_cast<std::uint32_t>(expected));
-  if (region != nullptr) {
-    const mpso::Cell e = grid.extent();
-    int outside = 0;
-    for (int z = 0; z < e.z; ++z)
-      for (int y = 0; y < e.y; ++y)
-        for (int x = 0; x < e.x; ++x) {
-          const std::size_t i = G::Plane::bit_index(x, y, z);
-          const bool in = x >= region->min.x && x <= region->max.x && y >= region->min.y && y <= region->max.y &&
-                          z >= region->min.z && z <= region->max.z;
-          if (!in && (scratch.low.get(i) || scratch.high.get(i))) ++outside;
-        }
-    CHECK(outside == 0);
-  }
+  if (region != nullptr) CHECK(labels_outside(grid, scratch, *region) == 0);
   return expected;
-}
-
-// Cells labelled in g_scratch outside `box`.
-int labels_outside(const mpso::CellBox& box) {
-  int n = 0;
-  for (int z = 0; z < kEz; ++z)
-    for (int y = 0; y < kEy; ++y)
-      for (int x = 0; x < kEx; ++x) {
-        const std::size_t i = Grid::Plane::bit_index(x, y, z);
-        const bool in = x >= box.min.x && x <= box.max.x && y >= box.min.y && y <= box.max.y && z >= box.min.z &&
-                        z <= box.max.z;
-        n += !in && (g_scratch.low.get(i) || g_scratch.high.get(i)) ? 1 : 0;
-      }
-  return n;
 }
 
 // A box around `c` reaching 1 to 4 cells out on each side (clipped by the wave).
@@ -342,13 +332,13 @@ TEST_CASE("guide wave with a cost bound: the unbounded route from the distance o
               stray += in_box && sum <= static_cast<std::uint32_t>(limit) ? 0 : 1;
             }
         CHECK(stray == 0);
-        CHECK(labels_outside(g_scratch.dirty) == 0);
+        CHECK(labels_outside(g_grid, g_scratch, g_scratch.dirty) == 0);
         // The same limit in a tube around the segment: no label outside the
         // box the next wave clears, no route shorter than the distance.
         const mpso::WaveBound tube{start, static_cast<std::uint32_t>(limit), 1 + static_cast<int>(rng.below(3U))};
         wave.begin(g_grid, goal, g_scratch, moves, nullptr, &tube);
         grow_to_end(wave, g_grid, start);
-        CHECK(labels_outside(g_scratch.dirty) == 0);
+        CHECK(labels_outside(g_grid, g_scratch, g_scratch.dirty) == 0);
         if (wave.reached_start()) CHECK(wave.layers() >= static_cast<std::uint32_t>(d));
         tubes_pruned += wave.pruned() ? 1 : 0;
         wave.begin(g_grid, goal, g_scratch, moves, nullptr, &bound);

@@ -33,7 +33,8 @@
 // Memory: the caller's GuideScratch, two bit planes of the grid's capacity
 // plus two bits per row word (1/16 of a plane) and the two lists, one index
 // per mark word each (16 bits up to 2^21 row words, 256^3 included: 1/32 of
-// a plane for both lists; else 32 bits, 1/16).
+// a plane for both lists; else 32 bits, 1/16), and the box the last wave
+// could label (guide_scratch.hpp).
 //
 // A bound (guide_bound.hpp) keeps a wave to the cells a route of a given
 // length, or a tube around the segment from the goal to the start, can use:
