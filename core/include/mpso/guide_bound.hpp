@@ -135,10 +135,7 @@ class BoundTest {
   void begin_tube() {
     const std::int32_t s[3] = {b_.start.x, b_.start.y, b_.start.z};
     const std::int32_t g[3] = {goal_.x, goal_.y, goal_.z};
-    for (int k = 0; k < 3; ++k) {
-      d_[k] = static_cast<std::int64_t>(s[k]) - g[k];
-      g_[k] = g[k];
-    }
+    for (int k = 0; k < 3; ++k) d_[k] = s[k] - g[k];
     const auto mag = [](std::int64_t v) { return v < 0 ? -v : v; };
     axis_ = mag(d_[0]) >= mag(d_[1]) && mag(d_[0]) >= mag(d_[2]) ? 0 : mag(d_[1]) >= mag(d_[2]) ? 1 : 2;
     band_ = static_cast<std::int64_t>(b_.tube) * mag(d_[axis_]);
@@ -157,13 +154,15 @@ class BoundTest {
       const std::int32_t ca = axis_ == 1 ? y : z;
       if (ca < lo || ca > hi) return false;
     }
+    const std::int32_t g[3] = {goal_.x, goal_.y, goal_.z};
     for (int b = 0; b < 3; ++b) {
       if (b == axis_) continue;
       std::int64_t f[2];  // f(c) at the word's two ends
       for (int e = 0; e < 2; ++e) {
         std::int32_t c[3] = {e == 0 ? x0 : x1, y, z};
         c[axis_] = c[axis_] < seg_lo_ ? seg_lo_ : c[axis_] > seg_hi_ ? seg_hi_ : c[axis_];
-        f[e] = (c[b] - g_[b]) * d_[axis_] - (c[axis_] - g_[axis_]) * d_[b];
+        const std::int64_t along = c[axis_] - g[axis_];
+        f[e] = static_cast<std::int64_t>(c[b] - g[b]) * d_[axis_] - along * d_[b];
       }
       const std::int64_t f_lo = f[0] < f[1] ? f[0] : f[1];
       const std::int64_t f_hi = f[0] < f[1] ? f[1] : f[0];
@@ -179,8 +178,7 @@ class BoundTest {
   std::int32_t seg_lo_ = 0;
   std::int32_t seg_hi_ = 0;
   std::int64_t band_ = 0;
-  std::int64_t d_[3] = {0, 0, 0};
-  std::int64_t g_[3] = {0, 0, 0};
+  std::int32_t d_[3] = {0, 0, 0};  // start - goal
 };
 
 inline CellBox BoundTest::label_box(int word_bits) const {
