@@ -377,7 +377,7 @@ TEST_CASE("guide seeder: bounded tries give free routes, mostly the unbounded wa
   mpso::GuideWave<Grid> wave;
   mpso::GuideSeeder<Grid, 32> seeder;
   seeder.reset(&g_scratch);
-  seeder.set_min_bounded_words(0U);  // the world is small: bound it all the same
+  seeder.bound_small_worlds(true);  // the world is small: bound it all the same
   int routes = 0, same = 0, unreachable = 0, retried = 0;
   for (int trial = 0; trial < 120; ++trial) {
     // Ends at most 2 cells apart on each axis: a tube and a bound that cut

@@ -62,7 +62,7 @@ class GuideSeeder {
     const std::uint32_t h = lower_bound_distance(goal, start, pass == 1);
     slack_ = kFirstSlack + h / kSlackShare;
     tube_ = slack_;
-    if (extent_words() < min_bounded_words_) {
+    if (!bound_small_worlds_ && extent_words() < kMinBoundedWords) {
       tube_ = 0U;  // a small world: its first try is unbounded (see kMinBoundedWords)
       slack_ = kUnbounded;
     }
@@ -140,9 +140,9 @@ class GuideSeeder {
     return trace_.points;
   }
 
-  // Worlds of fewer row words than this are searched by unbounded waves
-  // (kMinBoundedWords; 0: every wave bounded, as the tests of the tries need).
-  void set_min_bounded_words(std::size_t words) { min_bounded_words_ = words; }
+  // Bounds the waves of worlds under kMinBoundedWords too (the tests of the
+  // tries need it on small worlds).
+  void bound_small_worlds(bool on) { bound_small_worlds_ = on; }
 
   bool proven_unreachable() const { return unreachable_; }
   // Waves begun since the last begin(): 1 when the first bound and tube held.
@@ -220,7 +220,7 @@ class GuideSeeder {
   std::uint32_t slack_ = 0;
   std::uint32_t tube_ = 0;  // the tube's width (WaveBound::tube), 0: none
   int tries_ = 0;
-  std::size_t min_bounded_words_ = kMinBoundedWords;
+  bool bound_small_worlds_ = false;  // false by default: a static planner stays in .bss
   bool has_region_ = false;
   bool tracing_ = false;  // the wave reached the start; grow() steps the trace
   int pass_ = 0;
