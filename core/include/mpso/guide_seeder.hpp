@@ -80,7 +80,7 @@ class GuideSeeder {
     if (!tracing_) {
       if (wave_.grow(start)) return true;
       if (!wave_.reached_start()) {
-        if (!wave_.pruned() && tube_ == 0U) return false;
+        if (!wave_.pruned()) return false;  // nothing withheld, by the bound or the tube: a proof
         slack_ = slack_ > kUnbounded / kGrowth ? kUnbounded : slack_ * kGrowth;
         tube_ = tube_ > kUnbounded / kGrowth ? kUnbounded : tube_ * kGrowth;
         begin_wave();
@@ -191,7 +191,8 @@ class GuideSeeder {
   // wave's the double cone between them, while the traced route, which
   // prefers the step most nearly towards the goal, keeps near the segment.
   // On Moving AI A1 the tube takes a 392-cell row's face wave from 235 ms to
-  // 28 ms; on 64^3 cities it changes no length the bench reports.
+  // 28 ms; on 64^3 cities it changes a few routes (seeds 17001-17020: four
+  // 0.2-2.4 % longer, none shorter).
   void begin_wave() {
     ++tries_;
     const GuideMoves moves = pass_ == 0 ? GuideMoves::kFaces : GuideMoves::kAll;
