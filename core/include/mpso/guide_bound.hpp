@@ -42,7 +42,7 @@ struct WaveBound {
   std::uint32_t limit = 0;
   // > 0: also only the cells of a tube around the segment from the goal to
   // the start, `tube` cells across on each side along the two axes other
-  // than its longest (GuideWave::in_tube). A route that leaves it is not
+  // than its longest (BoundTest::in_tube). A route that leaves it is not
   // found: the caller widens the tube like the limit.
   std::int32_t tube = 0;
 };
@@ -66,7 +66,7 @@ constexpr std::uint32_t lower_bound_distance(const Cell& a, const Cell& b, bool 
 // sum is at least |c_i - G_i| + |c_i - S_i|, and for city-block the other
 // two axes add at least their share of h(G, S); so c_i lies within
 // (limit - rest) / 2 of the span [min(G_i, S_i), max(G_i, S_i)].
-// The wave bounds whole row words (GuideWave::within_bound): a cell is
+// The wave bounds whole row words (BoundTest::admits): a cell is
 // labelled when a cell of its word, up to `word_bits` - 1 away along x,
 // meets the bound, so its own h(c, S) may exceed the bound's by as much.
 // (`chessboard`: 26 moves; else face moves.)
@@ -111,10 +111,11 @@ class BoundTest {
   // Not inlined: a wave without a bound need not carry it in its loop.
   [[gnu::noinline]] bool admits(std::int32_t x0, std::int32_t x1, std::int32_t y, std::int32_t z,
                                 std::int32_t reach) const {
+    using guide_bound_detail::abs_diff;
     const Cell& s = b_.start;
     const std::int32_t dx = s.x < x0 ? x0 - s.x : s.x > x1 ? s.x - x1 : 0;
-    const std::int32_t dy = y > s.y ? y - s.y : s.y - y;
-    const std::int32_t dz = z > s.z ? z - s.z : s.z - z;
+    const std::int32_t dy = abs_diff(y, s.y);
+    const std::int32_t dz = abs_diff(z, s.z);
     const bool near = chessboard_ ? dx <= reach && dy <= reach && dz <= reach : dx + dy + dz <= reach;
     return near && (b_.tube <= 0 || in_tube(x0, x1, y, z));
   }

@@ -169,21 +169,22 @@ class GuideSeeder {
   // 26-move route is 30 moves where the chessboard distance is 21).
   static constexpr std::size_t kMinBoundedWords = 4096U;
 
-  // The box of the start and the goal grown by the tube, in the extent.
-  CellBox tube_box() const {
+  // The box of the start and the goal grown by the tube holds the extent:
+  // the tube withholds nothing there.
+  bool tube_holds_extent() const {
     const Cell e = grid_->extent();
     const auto m = static_cast<std::int32_t>(tube_);
-    return box_intersection(box_around(start_, goal_, Cell{m, m, m}), CellBox{{0, 0, 0}, {e.x - 1, e.y - 1, e.z - 1}});
-  }
-  static std::uint64_t cells(const CellBox& b) {
-    return static_cast<std::uint64_t>(b.max.x - b.min.x + 1) * static_cast<std::uint64_t>(b.max.y - b.min.y + 1) *
-           static_cast<std::uint64_t>(b.max.z - b.min.z + 1);
+    const CellBox c = box_around(start_, goal_, Cell{m, m, m});
+    return c.min.x <= 0 && c.min.y <= 0 && c.min.z <= 0 && c.max.x >= e.x - 1 && c.max.y >= e.y - 1 &&
+           c.max.z >= e.z - 1;
   }
 
   // The extent's row words (E in core/README.md's bounds).
   std::size_t extent_words() const {
+    constexpr int kBits = Grid::Plane::kWordBits;
     const Cell e = grid_->extent();
-    return static_cast<std::size_t>((e.x + 31) / 32) * static_cast<std::size_t>(e.y) * static_cast<std::size_t>(e.z);
+    return static_cast<std::size_t>((e.x + kBits - 1) / kBits) * static_cast<std::size_t>(e.y) *
+           static_cast<std::size_t>(e.z);
   }
 
   // Why a tube: a face wave's cells on a shortest route fill the box of the
@@ -197,14 +198,8 @@ class GuideSeeder {
     ++tries_;
     const GuideMoves moves = pass_ == 0 ? GuideMoves::kFaces : GuideMoves::kAll;
     WaveBound bound{start_, lower_bound_distance(goal_, start_, pass_ == 1) + slack_};
-    if (tube_ != 0U) {
-      const Cell e = grid_->extent();
-      if (cells(tube_box()) == cells(CellBox{{0, 0, 0}, {e.x - 1, e.y - 1, e.z - 1}})) {
-        tube_ = 0U;
-      } else {
-        bound.tube = static_cast<std::int32_t>(tube_);
-      }
-    }
+    if (tube_ != 0U && tube_holds_extent()) tube_ = 0U;
+    bound.tube = static_cast<std::int32_t>(tube_);
     wave_.begin(*grid_, goal_, *scratch_, moves, has_region_ ? &region_ : nullptr,
                 slack_ >= kUnbounded && tube_ == 0U ? nullptr : &bound);
     tracing_ = false;
