@@ -110,17 +110,66 @@ TEST_CASE("replan after the map changed") {
     CHECK(g_planner.replan(g_grid, from, 2U) == mpso::Status::kOk);
     CHECK(g_planner.replan_kind() == Planner::Replan::kKept);
     CHECK(g_planner.progress().stop_reason == mpso::StopReason::kPathStillFree);
-    // Refinement trials only: n per iteration, no particle, no wave.
-    CHECK(g_planner.progress().evaluations <= 2U + static_cast<std::uint32_t>(g_planner.waypoints()) *
-                                                       g_planner.progress().iteration);
+    // Refinement trials only, on the waypoints next to the vehicle: no
+    // particle, no wave.
+    CHECK(g_planner.progress().evaluations <=
+          2U + static_cast<std::uint32_t>(Planner::kKeptRefined) * g_planner.progress().iteration);
     const mpso_test::Checked c = mpso_test::check_planner_path(g_grid, g_planner, from, kGoal);
     CAPTURE(c.why);
     CHECK(c.valid);
-    // Kept: every point of the new path within 2 cells of the old one.
+    // Kept: every point of the new path within 2 cells of the old one, and
+    // past the refined waypoints on it (the old points and midpoints of its
+    // segments).
     for (int i = 0; i < g_planner.best_point_count(); ++i) {
       const mpso::Vec3 p = g_planner.best_point(i);
       const int k = mpso::nearest_segment(old_path, old_count, p);
-      CHECK((p - mpso::nearest_on_segment(p, old_path[k], old_path[k + 1])).norm() <= 2.0F);
+      const float off = (p - mpso::nearest_on_segment(p, old_path[k], old_path[k + 1])).norm();
+      CHECK(off <= 2.0F);
+      if (i > Planner::kKeptRefined) CHECK(off <= 1e-4F);
+    }
+  }
+
+  SUBCASE("beside a kept path, a retraced route in the same corridor is not refined") {
+    const mpso::Params params = mpso::tuned_preset();
+    const mpso::Cell from = plan_and_fly(params);  // the wave held: the route it gives from `from` is traced
+    g_grid.fill_box(mpso::CellBox{{13, 1, 1}, {14, 2, 2}});
+    CHECK(g_planner.replan(g_grid, from, 2U) == mpso::Status::kOk);
+    CHECK(g_planner.replan_kind() == Planner::Replan::kKept);
+    // The path ahead and the retraced route's evaluations, then trials on
+    // the kept path's first waypoints only.
+    CHECK(g_planner.progress().evaluations <=
+          2U + 1U + static_cast<std::uint32_t>(Planner::kKeptRefined) * g_planner.progress().iteration);
+    check_valid_near_cold(from, params, 1.01F);
+  }
+
+  // How far one route strays from another: the vertices' distances to the
+  // other polyline, against dense samples of it.
+  SUBCASE("corridor_gap2 against sampled distances") {
+    mpso::Xorshift32 rng(7U);
+    for (int trial = 0; trial < 200; ++trial) {
+      mpso::Vec3 a[6], b[5];
+      for (mpso::Vec3& p : a) p = mpso::Vec3(rng.uniform(0.0F, 20.0F), rng.uniform(0.0F, 20.0F), rng.uniform(0.0F, 20.0F));
+      for (mpso::Vec3& p : b) p = mpso::Vec3(rng.uniform(0.0F, 20.0F), rng.uniform(0.0F, 20.0F), rng.uniform(0.0F, 20.0F));
+      const auto sampled = [](const mpso::Vec3* p, int np, const mpso::Vec3* q, int nq) {
+        float worst = 0.0F;
+        for (int i = 0; i < np; ++i) {
+          float best = 1e30F;
+          for (int k = 0; k + 1 < nq; ++k)
+            for (int s = 0; s <= 400; ++s) {
+              const mpso::Vec3 on = q[k] + (static_cast<float>(s) / 400.0F) * (q[k + 1] - q[k]);
+              best = std::fmin(best, (p[i] - on).norm());
+            }
+          worst = std::fmax(worst, best);
+        }
+        return worst;
+      };
+      const float brute = std::fmax(sampled(a, 6, b, 5), sampled(b, 5, a, 6));
+      const auto pa = [&a](int i) { return a[i]; };
+      const auto pb = [&b](int i) { return b[i]; };
+      const float gap = std::sqrt(mpso::corridor_gap2(pa, 6, pb, 5));
+      CHECK(gap <= brute + 1e-3F);
+      CHECK(gap >= brute - 0.1F);  // samples at most 35 / 400 cells apart: 0.05 off at most
+      CHECK(mpso::corridor_gap2(pa, 6, pb, 5) == mpso::corridor_gap2(pb, 5, pa, 6));
     }
   }
 

@@ -112,7 +112,9 @@ class Planner {
   // store; then step() as after start(). Cheapest first:
   //  - the last path ahead of `from` (from `from` to the next waypoint of
   //    the segment nearest it, then on) is still free and within the limits:
-  //    it is kept, only refined (stop reason kPathStillFree);
+  //    it is kept, only refined (stop reason kPathStillFree): when `from`
+  //    is on it (within a cell), only its first kKeptRefined waypoints (the
+  //    rest was refined by the last search);
   //  - an obstacle cuts it: a detour from the last free point before the cut
   //    to the first point after it from which the path is free to the goal
   //    (a 26-neighbour guide wave from just past the obstacle on the way
@@ -126,7 +128,9 @@ class Planner {
   //    from the rejoining point), is traced too, as a cold plan would trace
   //    one from a new wave: when free and within the limits it is refined as
   //    a second candidate and the shorter path is kept (replan_kind()
-  //    kRerouted when it wins);
+  //    kRerouted when it wins); beside a kept path with `from` on it, only
+  //    when it strays from it by kSameCorridor cells or more (nearer, its
+  //    refinement ends where the kept path is);
   //  - none of these gives a flyable path (no scratch, the detour needs more
   //    than MaxWaypoints, the refinement ends infeasible, flight limits
   //    broken): a full plan from `from`, as start() would (kWidened).
@@ -145,6 +149,13 @@ class Planner {
   // the route the last search's guide wave gives from the vehicle.
   enum class Replan : std::uint8_t { kNone, kKept, kRepaired, kWidened, kRerouted };
   Replan replan_kind() const { return replan_; }
+  // A kept path's waypoints refined when the vehicle is on it: those next to it.
+  static constexpr int kKeptRefined = 2;
+  // Cells: a retraced route that keeps nearer a kept path is not refined
+  // (on 100 unseen 64^3 cities, refined, one of them would have flown 1.7 %
+  // shorter and none other 0.3 %; skipping them took a third off the
+  // median replan time).
+  static constexpr float kSameCorridor = 3.0F;
 
  private:
   // Everything start() does but choosing the first phase.
@@ -402,6 +413,7 @@ class Planner {
   void adopt_retraced();
   bool retraced_is_shorter() const;
   static constexpr float kClearlyShorter = 0.90F;  // retraced / path ahead, both as they are
+  bool strays_from(const Vec3* path, int count);
   int retraced_into(Waypoints& out);
   void evaluate_ahead(const Vec3* path, int count);
   Status refuse(Status why);
@@ -435,6 +447,7 @@ class Planner {
   // A replan's retraced route, free and within the limits, waiting in spare(0)
   // while the path ahead is tried: its cost and waypoint count.
   bool have_retraced_ = false;
+  bool off_path_ = false;  // the replan's `from` is more than a cell from the last path
   int retraced_n_ = 0;
   PathCost retraced_cost_{0U, 0.0F, 0.0F};
   // The first of two refined candidates, waiting in spare(1): its cost, count, kind.

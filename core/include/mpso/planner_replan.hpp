@@ -54,6 +54,8 @@ inline bool Planner<Grid, MaxParticles, MaxWaypoints>::replan_ahead(const Grid& 
   // if that is not free, back onto the path first (the point of it nearest
   // the centre, on the waypoint lattice).
   Vec3 onto = nearest_on_segment(here, points[seg], points[seg + 1]);
+  const Vec3 off = here - onto;
+  off_path_ = FlightLimits::dot3(off, off) > 1.0F;
   Evaluator::snap(onto);
   Vec3 path[static_cast<std::size_t>(MaxWaypoints) + 2U];
   int ahead = 0;
@@ -85,16 +87,24 @@ inline bool Planner<Grid, MaxParticles, MaxWaypoints>::replan_ahead(const Grid& 
   return keep_or_detour();
 }
 
-// The path ahead (gbest, evaluated) kept and refined when it is free and
-// within the limits; else a detour begun; false when it must widen.
+// The path ahead (gbest, evaluated) kept and refined (next to the vehicle
+// when it is on the path) when it is free and within the limits; else a
+// detour begun; false when it must widen.
 template <class Grid, int MaxParticles, int MaxWaypoints>
 inline bool Planner<Grid, MaxParticles, MaxWaypoints>::keep_or_detour() {
   Vec3 path[static_cast<std::size_t>(MaxWaypoints) + 2U];
   for (int i = 0; i < ahead_count_; ++i) path[i] = ahead_point(i);
   const Grid& grid = eval_.grid();
   if (gbest_cost_.feasible()) {
-    if (retraced_is_shorter()) adopt_retraced();
-    else begin_refining();
+    if (retraced_is_shorter()) {
+      adopt_retraced();
+      return true;
+    }
+    // The vehicle on the last path: that path was refined once, but next
+    // to the vehicle; a retraced route near it would end where it does.
+    if (!off_path_ && have_retraced_ && !strays_from(path, ahead_count_)) have_retraced_ = false;
+    begin_refining();
+    if (!off_path_ && kKeptRefined < waypoints()) refine_end_ = kKeptRefined;
     return true;
   }
   const int cut = blocked_segment(grid, path, ahead_count_);
@@ -207,6 +217,18 @@ inline bool Planner<Grid, MaxParticles, MaxWaypoints>::pick_replan_candidate() {
 template <class Grid, int MaxParticles, int MaxWaypoints>
 inline bool Planner<Grid, MaxParticles, MaxWaypoints>::retraced_is_shorter() const {
   return have_retraced_ && (!gbest_cost_.feasible() || retraced_cost_.length < kClearlyShorter * gbest_cost_.length);
+}
+
+// The retraced route (spare(0)) strays kSameCorridor cells or more from the
+// path ahead (path[0..count)), or the path ahead from it.
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline bool Planner<Grid, MaxParticles, MaxWaypoints>::strays_from(const Vec3* path, int count) {
+  const Waypoints& traced = spare(0);
+  const int n = retraced_n_ + 2;
+  const Vec3 start = eval_.start(), goal = eval_.goal();
+  const auto traced_point = [&](int i) -> Vec3 { return i == 0 ? start : (i == n - 1 ? goal : Vec3(traced.col(i - 1))); };
+  const auto ahead = [path](int i) -> Vec3 { return path[i]; };
+  return corridor_gap2(traced_point, n, ahead, count) >= kSameCorridor * kSameCorridor;
 }
 
 // A replan's particle storage, unused while it refines (two particles or more).

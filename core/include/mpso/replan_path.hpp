@@ -43,6 +43,30 @@ inline int nearest_segment(const Vec3* points, int count, const Vec3& p) {
   return best;
 }
 
+// How far the polyline a(0..na) strays from the polyline b(0..nb) and back:
+// the largest distance, squared, from a point of either to the other. a(i)
+// and b(i) give the points (so that no copy of a path is on the stack).
+template <class PointsA, class PointsB>
+float corridor_gap2(const PointsA& a, int na, const PointsB& b, int nb) {
+  const auto gap_from = [](const auto& p, int np, const auto& q, int nq) {
+    float worst = 0.0F;
+    for (int i = 0; i < np; ++i) {
+      const Vec3 pi = p(i);
+      float nearest = -1.0F;
+      for (int k = 0; k + 1 < nq; ++k) {
+        const Vec3 e = pi - nearest_on_segment(pi, q(k), q(k + 1));
+        const float d2 = FlightLimits::dot3(e, e);
+        if (nearest < 0.0F || d2 < nearest) nearest = d2;
+      }
+      if (nearest > worst) worst = nearest;
+    }
+    return worst;
+  };
+  const float there = gap_from(a, na, b, nb);
+  const float back = gap_from(b, nb, a, na);
+  return there > back ? there : back;
+}
+
 // The point at `fraction` (0..1, clamped) of the path's length (where the
 // vehicle is when it has flown that much of points[0..count)) into `at`;
 // returns the segment holding it (its first point's index).
