@@ -81,7 +81,8 @@ def summary(name, rows):
     return (f"| {name} | {len(rows)} | {len(flyable)} | {len(solved)} | "
             f"{sum(r['status'] == 'not_flyable' for r in rows)} | {sum(r['status'] == 'flyable_undecided' for r in rows)} | "
             f"{sum(not r['agrees'] for r in rows)} | {sum(r.get('valid') is False for r in rows)} | "
-            f"{med(vs_ref)} / {worst(vs_ref)} | {med(vs_free)} | {med([r['ms'] for r in solved])} | {med(ratio)} |")
+            f"{med(vs_ref)} / {worst(vs_ref)} | {med(vs_free)} | {med([r['ms'] for r in solved])} | "
+            f"{med(ratio)} / {worst(ratio)} |")
 
 
 def seeds(text):
@@ -105,7 +106,8 @@ def main():
     print(f"limits {a.limits} (climb, descent, turn){radius}, tuned preset, seed 1; worlds: seeds {a.seeds}")
     print()
     print("| worlds | n | flyable (reference) | solved | not_flyable | undecided | disagree | invalid |"
-          " length / lattice path (median / worst) | length / limit-free | plan ms (median) | plan / reference time |")
+          " length / lattice path (median / worst) | length / limit-free | plan ms (median) |"
+          " plan / reference time (median / worst) |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for fam in a.families.split(","):
         kind, edge = fam.split(":")

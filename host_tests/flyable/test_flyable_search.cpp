@@ -372,3 +372,32 @@ TEST_CASE("flyable search: a pass stopped early on a wide map still gives the re
     if (c.stops_early) CHECK(search.relaxed() < 44U * 64U * 4U * 3U / 4U);  // 5,684 of the field's 11,264
   }
 }
+
+TEST_CASE("flyable search: with wide costs the pass settles the way from the start, not the ball around the goal") {
+  // 64 x 64 x 4, open but for a wall with a gap: start and goal 50 cells
+  // apart. The undirected pass (compact costs) settles every cell nearer
+  // the goal than the start and on to twice that; the directed one (wide
+  // costs: a bound from the start in the bucket) about the cells of an
+  // ellipse around the way through the gap. Both find a route.
+  using Wide = mpso::OccupancyGrid<64, 64, 4>;
+  static Wide grid;
+  static mpso::FlyableScratch<1000000, 64 * 64 * 4> wide_store;
+  static mpso::FlyableScratch<1000000, 64 * 64 * 4, 98, 4096, mpso::FlyableCosts::kCompact> compact_store;
+  REQUIRE(grid.reset(64, 64, 4) == mpso::Status::kOk);
+  for (int z = 0; z < 4; ++z)
+    for (int y = 0; y < 64; ++y)
+      if (y < 28 || y > 31) grid.set(32, y, z, true);
+  const mpso::FlightLimits limits(40.0F, 30.0F, 75.0F);
+  std::uint32_t relaxed[2] = {0, 0};
+  int k = 0;
+  for (mpso::FlyableStore* store : {wide_store.get(), compact_store.get()}) {
+    mpso::FlyableSearch<Wide> search;
+    search.begin(grid, mpso::Cell{7, 20, 1}, mpso::Cell{57, 40, 2}, limits, *store, 0U);
+    while (search.step()) {
+    }
+    CHECK(search.found());
+    relaxed[k++] = search.relaxed();
+  }
+  MESSAGE("cells relaxed: directed " << relaxed[0] << ", undirected " << relaxed[1]);
+  CHECK(relaxed[0] * 3U < relaxed[1]);
+}

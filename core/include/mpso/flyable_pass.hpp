@@ -3,6 +3,16 @@
 // compact costs), and the heuristic the A* reads from it (or, in the direct
 // search, from the straight line). flyable_search.hpp includes this file
 // at its end (include flyable_search.hpp, not this file).
+//
+// With wide costs (and moves of at most kDirectedLongest16) the pass is
+// directed: a cell's bucket is its cost plus a lower bound on the way from
+// the start to it (13/16 of the straight line, in 1/16 cells rounded
+// down), as A* from the goal to the start. That bound is consistent (a
+// move of length m changes it by at most 13 m + 1 sixteenths, never more
+// than the move's cost of at least 16 m - 1, as m >= 1), so a cell is
+// final when its bucket is taken, as in the undirected pass; but the pass
+// settles the cells near the way from the start to the goal first, not the
+// ball around the goal: it stops after a fraction of the map.
 #pragma once
 
 #include <cmath>
@@ -26,6 +36,9 @@ inline void FlyableSearch<Grid>::begin_pass() {
   // many as the longest move needs.
   compact_ = store.to_goal == nullptr;
   planes_ = compact_ ? 2U + longest16_ / 16U : 8U;
+  // An open cell's bucket is at most 16 + 29 / 16 of the longest move above
+  // the lowest one: within the 8 planes for moves up to 3.8 cells.
+  directed_ = !compact_ && longest16_ <= kDirectedLongest16;
   if (store.cell_capacity < cells || store.bucket_planes < planes_) {
     state_ = State::kOverCapacity;
     return;
@@ -56,7 +69,8 @@ inline void FlyableSearch<Grid>::begin_pass() {
   } else {
     store.to_goal[goal_cell_] = 0U;
   }
-  bucket_add(goal_cell_, 0U);
+  bucket_ = wide_bucket(goal_, 0U);  // 0 but when directed: the lowest bucket is the goal's
+  bucket_add(goal_cell_, bucket_);
   state_ = State::kToGoal;
 }
 
@@ -77,7 +91,12 @@ inline float FlyableSearch<Grid>::heuristic(std::uint32_t cell) const {
     return kWeight * std::sqrt((run2 > need2 ? run2 : need2) + dz * dz);
   }
   std::uint32_t v = cap16_;
-  if (!compact_) {
+  if (directed_) {
+    // Unsettled: every cell whose bucket is below the cap's is settled, so
+    // its cost is at least the cap less its bound from the start.
+    const std::uint32_t h = to_start16(cell_of(cell));
+    v = is_settled(cell) ? store_->to_goal[cell] : (cap16_ > h ? cap16_ - h : 0U);
+  } else if (!compact_) {
     v = store_->to_goal[cell];
   } else if (is_settled(cell)) {
     v = static_cast<std::uint32_t>(store_->to_goal8[cell]) << shift_;
@@ -94,7 +113,7 @@ inline bool FlyableSearch<Grid>::is_settled(std::uint32_t cell) const {
 
 template <class Grid>
 inline bool FlyableSearch<Grid>::is_open_wide(std::uint32_t cell) const {
-  const std::uint32_t b = store_->to_goal[cell] / 16U;
+  const std::uint32_t b = wide_bucket(cell_of(cell), store_->to_goal[cell]);
   return b >= bucket_ && ((plane(b)[cell / 32U] >> (cell % 32U)) & 1U) != 0U;
 }
 
@@ -177,7 +196,7 @@ inline void FlyableSearch<Grid>::relax_one() {
   // cells), enough for the search's frontier; the rest of a large map is
   // left (its cells get the cap as their heuristic).
   if (ci == start_cell_) {
-    const std::uint32_t stop = 2U * bucket_ + 8U;
+    const std::uint32_t stop = directed_ ? bucket_ + 2U : 2U * bucket_ + 8U;
     stop_bucket_ = compact_ || stop < kSaturated / 16U ? stop : kSaturated / 16U;
   }
   if (compact_) {
@@ -205,9 +224,13 @@ inline void FlyableSearch<Grid>::relax_wide(std::uint32_t ci) {
     const std::uint16_t old = to_goal[bi];
     if (!(cost < old)) continue;
     if (!free_move(c_bit - p.bit_step, prior, c, j)) continue;
-    if (old != kUnreached) bucket_remove(bi, old / 16U);
+    // Directed, a cell taken from this bucket may still get cheaper from
+    // one taken after it (a move can raise the bucket's sum by less than a
+    // cell): it is opened again, in this bucket or a later one.
+    const std::uint32_t old_bucket = wide_bucket(prior, old);
+    if (old != kUnreached && ((plane(old_bucket)[bi / 32U] >> (bi % 32U)) & 1U) != 0U) bucket_remove(bi, old_bucket);
     to_goal[bi] = cost;
-    bucket_add(bi, cost / 16U);
+    bucket_add(bi, wide_bucket(prior, cost));
   }
 }
 
@@ -251,6 +274,20 @@ inline void FlyableSearch<Grid>::relax_compact(std::uint32_t ci) {
     to_goal[bi] = static_cast<std::uint8_t>(cost & 0xFFU);
     bucket_add(bi, cost / 16U);
   }
+}
+
+// 13/16 of the straight line from the start to c, in 1/16 cells rounded
+// down (IEEE sqrt and products: the same bits on every target).
+template <class Grid>
+inline std::uint32_t FlyableSearch<Grid>::to_start16(const Cell& c) const {
+  const std::int64_t dx = c.x - start_.x, dy = c.y - start_.y, dz = c.z - start_.z;
+  return static_cast<std::uint32_t>(13.0F * std::sqrt(static_cast<float>(dx * dx + dy * dy + dz * dz)));
+}
+
+// A wide cost's bucket: its cells, plus the bound from the start when directed.
+template <class Grid>
+inline std::uint32_t FlyableSearch<Grid>::wide_bucket(const Cell& c, std::uint32_t cost16) const {
+  return (cost16 + (directed_ ? to_start16(c) : 0U)) / 16U;
 }
 
 template <class Grid>

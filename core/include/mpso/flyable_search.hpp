@@ -286,6 +286,9 @@ class FlyableSearch {
   float heuristic(std::uint32_t cell) const;
   bool is_settled(std::uint32_t cell) const;
   bool is_open_wide(std::uint32_t cell) const;
+  std::uint32_t to_start16(const Cell& c) const;
+  std::uint32_t wide_bucket(const Cell& c, std::uint32_t cost16) const;
+  static constexpr std::uint32_t kDirectedLongest16 = 61U;  // 3.8 cells: the 5x5x5 block's (2, 2, 2) is 55
   std::uint32_t open_cost(std::uint32_t cell) const;
 
   std::uint32_t plane_of(std::uint32_t b) const;
@@ -365,6 +368,7 @@ class FlyableSearch {
   std::uint32_t cap16_ = 0;        // the heuristic's cap, in 1/16 cells
   bool pass_complete_ = false;     // the pass reached every cell that reaches the goal
   bool direct_ = false;            // the direct search (no pass) is on
+  bool directed_ = false;          // the pass's buckets add the bound from the start (flyable_pass.hpp)
   std::uint32_t direct_budget_ = 0;  // its expansions
   bool compact_ = false;           // the store's costs are compact (FlyableCosts)
   std::uint32_t cells_ = 0;        // of the extent
