@@ -27,7 +27,8 @@
 // route for a fraction of a pass's cost. Then, if it did not end, the search
 // starts over on the exact cost to the goal without the turn limit, from a
 // turn-free pass over cells (Dial's algorithm with buckets of one cell,
-// costs in 1/16 cells rounded down, so it never overestimates); a cell from
+// costs in 1/16 cells rounded down, so it never overestimates; with wide
+// costs directed towards the start, as A*); a cell from
 // which even that pass cannot reach the goal is never entered, and a start
 // it cannot reach ends the search at once, proven (the vertical shaft: no
 // state is expanded after the direct search's budget). Exhaustion in either
@@ -44,7 +45,10 @@
 // switch to the pass clears the table's first 4,096 slots and the pass's
 // planes. A whole search: at most kDirectExpansions + N expansions, C cell
 // steps and C / 32 words per bucket of the pass (one bucket per cell of the
-// longest cost). route() then costs at most L * 32 segment walks of at most
+// longest cost); the directed pass (wide costs, flyable_pass.hpp) may take
+// a cell again within its bucket, at most 16 times (each time at least
+// 1/16 cell cheaper), so 16 C cell steps at most; it stops 2 cells past
+// the start's bucket, which on 64^3 cities leaves most of the map. route() then costs at most L * 32 segment walks of at most
 // the route's length each (L the lattice route's moves).
 //
 // The parts: this file holds the class, its direct search and its A*
