@@ -22,7 +22,8 @@
 //
 // Two phases. First the direct search: A* on the straight line to the goal
 // (lengthened where the climb or descent limit asks for more run than the
-// line has), at most kDirectExpansions (1,024) expansions or until the store
+// line has), at most kDirectExpansions (512; 1,024 before the pass was
+// directed) expansions or until the store
 // is full; in open worlds (floating slabs, most short routes) it finds the
 // route for a fraction of a pass's cost. Then, if it did not end, the search
 // starts over on the exact cost to the goal without the turn limit, from a
@@ -79,7 +80,7 @@ class FlyableSearch {
   static constexpr std::uint32_t kNoNode = 0xFFFFFFFFU;
   static constexpr std::uint16_t kNoHeading = 0xFFFFU;
   static constexpr float kWeight = 1.1F;       // on the distance to the goal: see the file comment
-  static constexpr std::uint32_t kDirectExpansions = 1024U;  // before the turn-free pass
+  static constexpr std::uint32_t kDirectExpansions = 512U;  // before the turn-free pass
 
   enum class State : std::uint8_t { kIdle, kToGoal, kSearching, kFound, kExhausted, kOverCapacity };
 
