@@ -330,17 +330,23 @@ TEST_CASE("flyable search: the swept cells of every move give the exact segment 
   }
 }
 
+namespace {
+// A wide flat map and its stores (wide and compact costs) for the cases below.
+using Wide = mpso::OccupancyGrid<64, 64, 4>;
+Wide g_wide;
+mpso::FlyableScratch<1000000, 64 * 64 * 4> wide_store;
+mpso::FlyableScratch<1000000, 64 * 64 * 4, 98, 4096, mpso::FlyableCosts::kCompact> compact_store;
+}  // namespace
+
 TEST_CASE("flyable search: a pass stopped early on a wide map still gives the reference's answers") {
   // 64 x 64 x 4 cells: an open field and a solid block with a one-cell
   // corridor that turns by 90 degrees. A goal near the start is found after
-  // a pass that stops at twice the start's cost plus 8 cells, long before
+  // a pass that stops early (compact costs: at twice the start's cost plus
+  // 8 cells; wide: 2 cells past the start's bucket), long before
   // the field's far corners; the goal at the corridor's end is reachable
   // without the turn limit but not within 75 degrees, and the search (no
   // cell pruned after an early stop) exhausts every state: a proof still.
-  using Wide = mpso::OccupancyGrid<64, 64, 4>;
-  static Wide grid;
-  static mpso::FlyableScratch<1000000, 64 * 64 * 4> wide_store;
-  static mpso::FlyableScratch<1000000, 64 * 64 * 4, 98, 4096, mpso::FlyableCosts::kCompact> compact_store;
+  Wide& grid = g_wide;
   REQUIRE(grid.reset(64, 64, 4) == mpso::Status::kOk);
   std::vector<std::uint8_t> occ(64 * 64 * 4, 0);
   const auto put = [&](int x, int y, int z, bool on) {
@@ -379,10 +385,7 @@ TEST_CASE("flyable search: with wide costs the pass settles the way from the sta
   // the goal than the start and on to twice that; the directed one (wide
   // costs: a bound from the start in the bucket) about the cells of an
   // ellipse around the way through the gap. Both find a route.
-  using Wide = mpso::OccupancyGrid<64, 64, 4>;
-  static Wide grid;
-  static mpso::FlyableScratch<1000000, 64 * 64 * 4> wide_store;
-  static mpso::FlyableScratch<1000000, 64 * 64 * 4, 98, 4096, mpso::FlyableCosts::kCompact> compact_store;
+  Wide& grid = g_wide;
   REQUIRE(grid.reset(64, 64, 4) == mpso::Status::kOk);
   for (int z = 0; z < 4; ++z)
     for (int y = 0; y < 64; ++y)
