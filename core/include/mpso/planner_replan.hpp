@@ -225,8 +225,8 @@ template <class Grid, int MaxParticles, int MaxWaypoints>
 inline bool Planner<Grid, MaxParticles, MaxWaypoints>::strays_from(const Vec3* path, int count) {
   const Waypoints& traced = spare(0);
   const int n = retraced_n_ + 2;
-  const Vec3 start = eval_.start(), goal = eval_.goal();
-  const auto traced_point = [&](int i) -> Vec3 { return i == 0 ? start : (i == n - 1 ? goal : Vec3(traced.col(i - 1))); };
+  const Vec3 first = eval_.start(), last = eval_.goal();
+  const auto traced_point = [&](int i) -> Vec3 { return i == 0 ? first : (i == n - 1 ? last : Vec3(traced.col(i - 1))); };
   const auto ahead = [path](int i) -> Vec3 { return path[i]; };
   return corridor_gap2(traced_point, n, ahead, count) >= kSameCorridor * kSameCorridor;
 }
