@@ -9,10 +9,13 @@
 // the start to it (13/16 of the straight line, in 1/16 cells rounded
 // down), as A* from the goal to the start. That bound is consistent (a
 // move of length m changes it by at most 13 m + 1 sixteenths, never more
-// than the move's cost of at least 16 m - 1, as m >= 1), so a cell is
-// final when its bucket is taken, as in the undirected pass; but the pass
-// settles the cells near the way from the start to the goal first, not the
-// ball around the goal: it stops after a fraction of the map.
+// than the move's cost of at least 16 m - 1, as m >= 1), so no move leads
+// into a lower bucket and every cost is final once its bucket is done; but
+// a move may stay in its bucket (it raises the sum by less than a cell), so
+// a cell taken early in its bucket is opened again when a later one makes
+// it cheaper. The pass settles the cells near the way from the start to
+// the goal first, not the ball around the goal: it stops after a fraction
+// of the map.
 #pragma once
 
 #include <cmath>
@@ -193,8 +196,11 @@ inline void FlyableSearch<Grid>::relax_one() {
   }
   ++relaxed_;
   // Once the start is settled the pass goes on to twice its cost (plus 8
-  // cells), enough for the search's frontier; the rest of a large map is
-  // left (its cells get the cap as their heuristic).
+  // cells; directed: 2 cells past its bucket, where on the bench's worlds
+  // the search expanded the same states as with the pass to twice the
+  // cost), enough for the search's frontier; the rest of a large map is
+  // left (its cells get the cap, less their bound from the start when
+  // directed, as their heuristic).
   if (ci == start_cell_) {
     const std::uint32_t stop = directed_ ? bucket_ + 2U : 2U * bucket_ + 8U;
     stop_bucket_ = compact_ || stop < kSaturated / 16U ? stop : kSaturated / 16U;
