@@ -28,19 +28,27 @@ inline Vec3 nearest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
   return a + t * d;
 }
 
-// The segment of points[0..count) nearest to p (the first of equals).
-inline int nearest_segment(const Vec3* points, int count, const Vec3& p) {
+// The segment of the polyline points(0..count) nearest to p (the first of
+// equals; points(i) gives its points); its squared distance into `d2`.
+template <class Points>
+int nearest_segment_of(const Points& points, int count, const Vec3& p, float& d2) {
   int best = 0;
-  float best_d2 = -1.0F;
+  d2 = -1.0F;
   for (int i = 0; i + 1 < count; ++i) {
-    const Vec3 e = p - nearest_on_segment(p, points[i], points[i + 1]);
-    const float d2 = FlightLimits::dot3(e, e);
-    if (best_d2 < 0.0F || d2 < best_d2) {
-      best_d2 = d2;
+    const Vec3 e = p - nearest_on_segment(p, points(i), points(i + 1));
+    const float e2 = FlightLimits::dot3(e, e);
+    if (d2 < 0.0F || e2 < d2) {
+      d2 = e2;
       best = i;
     }
   }
   return best;
+}
+
+// The segment of points[0..count) nearest to p (the first of equals).
+inline int nearest_segment(const Vec3* points, int count, const Vec3& p) {
+  float d2 = 0.0F;
+  return nearest_segment_of([points](int i) { return points[i]; }, count, p, d2);
 }
 
 // How far the polyline a(0..na) strays from the polyline b(0..nb) and back:
@@ -51,14 +59,9 @@ float corridor_gap2(const PointsA& a, int na, const PointsB& b, int nb) {
   const auto gap_from = [](const auto& p, int np, const auto& q, int nq) {
     float worst = 0.0F;
     for (int i = 0; i < np; ++i) {
-      const Vec3 pi = p(i);
-      float nearest = -1.0F;
-      for (int k = 0; k + 1 < nq; ++k) {
-        const Vec3 e = pi - nearest_on_segment(pi, q(k), q(k + 1));
-        const float d2 = FlightLimits::dot3(e, e);
-        if (nearest < 0.0F || d2 < nearest) nearest = d2;
-      }
-      if (nearest > worst) worst = nearest;
+      float d2 = 0.0F;
+      nearest_segment_of(q, nq, p(i), d2);
+      if (d2 > worst) worst = d2;
     }
     return worst;
   };
