@@ -72,7 +72,7 @@ inline void FlyableSearch<Grid>::begin_pass() {
   } else {
     store.to_goal[goal_cell_] = 0U;
   }
-  bucket_ = wide_bucket(goal_, 0U);  // 0 but when directed: the lowest bucket is the goal's
+  bucket_ = bound16(goal_) / 16U;  // 0 but when directed: the lowest bucket is the goal's
   bucket_add(goal_cell_, bucket_);
   state_ = State::kToGoal;
 }
@@ -98,7 +98,9 @@ inline float FlyableSearch<Grid>::heuristic(std::uint32_t cell) const {
     // Unsettled: every cell whose bucket is below the cap's is settled, so
     // its cost is at least the cap less its bound from the start.
     const std::uint32_t h = to_start16(cell_of(cell));
-    v = is_settled(cell) ? store_->to_goal[cell] : (cap16_ > h ? cap16_ - h : 0U);
+    const std::uint32_t g = store_->to_goal[cell];
+    const bool settled = g != kUnreached && !is_open_in(cell, (g + h) / 16U);
+    v = settled ? g : (cap16_ > h ? cap16_ - h : 0U);
   } else if (!compact_) {
     v = store_->to_goal[cell];
   } else if (is_settled(cell)) {
@@ -116,7 +118,12 @@ inline bool FlyableSearch<Grid>::is_settled(std::uint32_t cell) const {
 
 template <class Grid>
 inline bool FlyableSearch<Grid>::is_open_wide(std::uint32_t cell) const {
-  const std::uint32_t b = wide_bucket(cell_of(cell), store_->to_goal[cell]);
+  return is_open_in(cell, (store_->to_goal[cell] + bound16(cell_of(cell))) / 16U);
+}
+
+// Open in bucket b (a wide cost's, bound16() included).
+template <class Grid>
+inline bool FlyableSearch<Grid>::is_open_in(std::uint32_t cell, std::uint32_t b) const {
   return b >= bucket_ && ((plane(b)[cell / 32U] >> (cell % 32U)) & 1U) != 0U;
 }
 
@@ -233,10 +240,10 @@ inline void FlyableSearch<Grid>::relax_wide(std::uint32_t ci) {
     // Directed, a cell taken from this bucket may still get cheaper from
     // one taken after it (a move can raise the bucket's sum by less than a
     // cell): it is opened again, in this bucket or a later one.
-    const std::uint32_t old_bucket = wide_bucket(prior, old);
-    if (old != kUnreached && ((plane(old_bucket)[bi / 32U] >> (bi % 32U)) & 1U) != 0U) bucket_remove(bi, old_bucket);
+    const std::uint32_t h = bound16(prior);
+    if (old != kUnreached && is_open_in(bi, (old + h) / 16U)) bucket_remove(bi, (old + h) / 16U);
     to_goal[bi] = cost;
-    bucket_add(bi, wide_bucket(prior, cost));
+    bucket_add(bi, (cost + h) / 16U);
   }
 }
 
@@ -290,10 +297,11 @@ inline std::uint32_t FlyableSearch<Grid>::to_start16(const Cell& c) const {
   return static_cast<std::uint32_t>(13.0F * std::sqrt(static_cast<float>(dx * dx + dy * dy + dz * dz)));
 }
 
-// A wide cost's bucket: its cells, plus the bound from the start when directed.
+// What a wide cost adds for its bucket: the bound from the start when
+// directed, else nothing.
 template <class Grid>
-inline std::uint32_t FlyableSearch<Grid>::wide_bucket(const Cell& c, std::uint32_t cost16) const {
-  return (cost16 + (directed_ ? to_start16(c) : 0U)) / 16U;
+inline std::uint32_t FlyableSearch<Grid>::bound16(const Cell& c) const {
+  return directed_ ? to_start16(c) : 0U;
 }
 
 template <class Grid>

@@ -23,17 +23,16 @@
 // Two phases. First the direct search: A* on the straight line to the goal
 // (lengthened where the climb or descent limit asks for more run than the
 // line has), at most kDirectExpansions (512; 1,024 before the pass was
-// directed) expansions or until the store
-// is full; in open worlds (floating slabs, most short routes) it finds the
-// route for a fraction of a pass's cost. Then, if it did not end, the search
-// starts over on the exact cost to the goal without the turn limit, from a
-// turn-free pass over cells (Dial's algorithm with buckets of one cell,
-// costs in 1/16 cells rounded down, so it never overestimates; with wide
-// costs directed towards the start, as A*); a cell from
-// which even that pass cannot reach the goal is never entered, and a start
-// it cannot reach ends the search at once, proven (the vertical shaft: no
-// state is expanded after the direct search's budget). Exhaustion in either
-// phase is a proof.
+// directed) expansions or until the store is full; in open worlds
+// (floating slabs, most short routes) it finds the route for a fraction of
+// a pass's cost. Then, if it did not end, the search starts over on the
+// exact cost to the goal without the turn limit, from a turn-free pass over
+// cells (Dial's algorithm with buckets of one cell, costs in 1/16 cells
+// rounded down, so it never overestimates; with wide costs directed towards
+// the start, as A*); a cell from which even that pass cannot reach the goal
+// is never entered, and a start it cannot reach ends the search at once,
+// proven (the vertical shaft: no state is expanded after the direct
+// search's budget). Exhaustion in either phase is a proof.
 //
 // Memory: the caller's FlyableStore (flyable_store.hpp), any capacity.
 //
@@ -49,8 +48,9 @@
 // longest cost); the directed pass (wide costs, flyable_pass.hpp) may take
 // a cell again within its bucket, at most 16 times (each time at least
 // 1/16 cell cheaper), so 16 C cell steps at most; it stops 2 cells past
-// the start's bucket, which on 64^3 cities leaves most of the map. route() then costs at most L * 32 segment walks of at most
-// the route's length each (L the lattice route's moves).
+// the start's bucket, which on 64^3 cities leaves most of the map. route()
+// then costs at most L * 32 segment walks of at most the route's length
+// each (L the lattice route's moves).
 //
 // The parts: this file holds the class, its direct search and its A*
 // expansion (begin(), step()) and the route; the members defined out of
@@ -291,8 +291,9 @@ class FlyableSearch {
   float heuristic(std::uint32_t cell) const;
   bool is_settled(std::uint32_t cell) const;
   bool is_open_wide(std::uint32_t cell) const;
+  bool is_open_in(std::uint32_t cell, std::uint32_t b) const;
   std::uint32_t to_start16(const Cell& c) const;
-  std::uint32_t wide_bucket(const Cell& c, std::uint32_t cost16) const;
+  std::uint32_t bound16(const Cell& c) const;
   static constexpr std::uint32_t kDirectedLongest16 = 61U;  // 3.8 cells: the 5x5x5 block's (2, 2, 2) is 55
   std::uint32_t open_cost(std::uint32_t cell) const;
 
