@@ -31,7 +31,7 @@ option(MPSO_REQUIRE_PATH_ON_GENERATED_WORLDS "Fail, not skip, when mpso-plan fin
 
 add_executable(mpso_frontend_tests
   test_main.cpp test_scenario_parser.cpp test_result_json.cpp test_paper_env_files.cpp test_worldgen.cpp
-  test_movingai.cpp test_octomap.cpp)
+  test_movingai.cpp test_octomap.cpp test_limited_swarm.cpp)
 target_include_directories(mpso_frontend_tests PRIVATE ${PROJECT_SOURCE_DIR}/host_tests)  # support/
 # OctoMap directly too: the tests build their octrees in code.
 find_package(octomap REQUIRED)

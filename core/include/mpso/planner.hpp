@@ -430,6 +430,10 @@ class Planner {
   // whole path, and a replan that refined less measured longer.
   static constexpr int kDetourMargin = 64;
   std::uint16_t stall_window() const;
+  float required_progress(bool on_length) const;
+  // The excess an infeasible swarm must shed per stall window while a
+  // lattice route waits (required_progress()).
+  static constexpr float kLimitedProgress = 0.5F;
   int refine_begin() const;
   int refine_stop() const;
   Vec3 ahead_point(int i) const;

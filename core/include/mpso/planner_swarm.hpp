@@ -118,7 +118,7 @@ inline void Planner<Grid, MaxParticles, MaxWaypoints>::finish_iteration_work(boo
       phase_ = Phase::kGuide;
       return;
     }
-  } else if (!count_iteration || measure < stall_reference_ * (1.0F - params_.error_factor) ||
+  } else if (!count_iteration || measure < stall_reference_ * (1.0F - required_progress(on_length)) ||
              stall_reference_ < 0.0F) {
     stall_reference_ = measure;
     stall_since_ = iteration_;
@@ -131,6 +131,18 @@ inline void Planner<Grid, MaxParticles, MaxWaypoints>::finish_iteration_work(boo
   } else if (refine_only()) {
     phase_ = Phase::kRefine;  // no particle moves this iteration
   }
+}
+
+// The error factor, but for a swarm that still breaks the flight limits
+// while the lattice's feasible route waits to be polished: its excess must
+// halve within every stall window, or it gives way to the route. (Its
+// refinement can shave the excess by a sliver an iteration for hundreds of
+// iterations, each a relative step far above the error factor, and end
+// infeasible all the same; a swarm that does reach the limits halves its
+// excess every few iterations on the way.)
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline float Planner<Grid, MaxParticles, MaxWaypoints>::required_progress(bool on_length) const {
+  return !on_length && fly_outcome_ == FlyOutcome::kAdopted && !polishing_ ? kLimitedProgress : params_.error_factor;
 }
 
 // A guide route seeded the swarm and gbest is feasible (collision-free and
