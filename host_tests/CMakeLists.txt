@@ -75,6 +75,19 @@ add_test(NAME core_references_no_allocator
   COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJECTS=$<TARGET_OBJECTS:mpso_core_freestanding_check>
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_allocator.cmake)
 
+# Pay for what you use: plan() without a lattice store links neither the
+# flight-limit lattice nor the replan (the flash a firmware carries).
+foreach(variant IN ITEMS 0 1)
+  add_library(mpso_size_probe_${variant} OBJECT ${PROJECT_SOURCE_DIR}/bench/qemu/planner_size.cpp)
+  target_link_libraries(mpso_size_probe_${variant} PRIVATE mpso::core)
+  target_compile_definitions(mpso_size_probe_${variant} PRIVATE MPSO_SIZE_SCRATCH=1 MPSO_SIZE_EVERYTHING=${variant})
+  target_compile_options(mpso_size_probe_${variant} PRIVATE -O0)
+endforeach()
+add_test(NAME core_links_lattice_and_replan_only_when_used
+  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DPLAIN=$<TARGET_OBJECTS:mpso_size_probe_0>
+          -DEVERYTHING=$<TARGET_OBJECTS:mpso_size_probe_1> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_linked_when_used.cmake)
+set_tests_properties(core_links_lattice_and_replan_only_when_used PROPERTIES LABELS unit)
+
 # The other parts, each in its own folder. Cross builds take the ones that
 # run on a target; optional parts need what they test.
 #   c_api        the C interface from C (core/c_api)

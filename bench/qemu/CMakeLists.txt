@@ -23,6 +23,11 @@ foreach(variant IN ITEMS scratch alone)
     list(APPEND mpso_size_objects ${name})
   endforeach()
 endforeach()
+# Everything a firmware can link: the scratch, the flight-limit lattice and replan().
+add_library(mpso_planner_size_everything_o3 OBJECT planner_size.cpp)
+target_link_libraries(mpso_planner_size_everything_o3 PRIVATE mpso::core mpso::warnings)
+target_compile_definitions(mpso_planner_size_everything_o3 PRIVATE MPSO_SIZE_SCRATCH=1 MPSO_SIZE_EVERYTHING=1)
+list(APPEND mpso_size_objects mpso_planner_size_everything_o3)
 add_custom_target(mpso_bench_all ALL DEPENDS mpso_qemu_bench ${mpso_size_objects})
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/bench-files.txt CONTENT
 "bench=$<TARGET_FILE:mpso_qemu_bench>
@@ -30,6 +35,7 @@ planner_object=$<TARGET_OBJECTS:mpso_planner_size_scratch_o3>
 planner_object_os=$<TARGET_OBJECTS:mpso_planner_size_scratch_os>
 planner_alone_object=$<TARGET_OBJECTS:mpso_planner_size_alone_o3>
 planner_alone_object_os=$<TARGET_OBJECTS:mpso_planner_size_alone_os>
+planner_everything_object=$<TARGET_OBJECTS:mpso_planner_size_everything_o3>
 size=${CMAKE_SIZE}
 ")
 

@@ -110,18 +110,20 @@ done
   echo "Planner: one object with \`plan()\` of the 25^3 grid, 10 particles, 8 waypoints instantiated"
   echo "(\`bench/qemu/planner_size.cpp\`, the grid, planner and scratch as static objects), at the build's"
   echo "-O3 and at -Os; \"+ scratch\" lends the guide scratch (guide code and the scratch's .bss included),"
-  echo "\"alone\" does not. Firmware: the whole \`mpso-firmware\` ELF (start-up, formatter, grid, scratch,"
+  echo "\"alone\" does not; \"everything\" also plans with the flight-limit lattice (its compact 25^3 store in .bss)"
+  echo "and calls \`replan()\`, whose code only those calls link. Firmware: the whole \`mpso-firmware\` ELF (start-up, formatter, grid, scratch,"
   echo "planner; no libc, no allocator). \`sizeof\`: the planner object, its scratch (\`Planner::Scratch\`),"
   echo "one grid (its bits + extent), and planner + scratch against the budget of 3 x the grid's"
   echo "bits + 4 KiB."
   echo
-  echo "| target | planner + scratch .text/.data/.bss (-O3) | planner + scratch (-Os) | planner alone (-O3) | planner alone (-Os) | mpso-firmware .text/.data/.bss | sizeof(Planner) | sizeof(Scratch) | sizeof(Grid) | planner + scratch / budget |"
-  echo "|---|---|---|---|---|---|---:|---:|---:|---:|"
+  echo "| target | planner + scratch .text/.data/.bss (-O3) | planner + scratch (-Os) | planner alone (-O3) | planner alone (-Os) | everything (-O3) | mpso-firmware .text/.data/.bss | sizeof(Planner) | sizeof(Scratch) | sizeof(Grid) | planner + scratch / budget |"
+  echo "|---|---|---|---|---|---|---|---:|---:|---:|---:|"
   for t in $size_targets; do
     o3="$(sizes "$(field planner_object "$t")" "$t")"
     os="$(sizes "$(field planner_object_os "$t")" "$t")"
     a3="$(sizes "$(field planner_alone_object "$t")" "$t")"
     as="$(sizes "$(field planner_alone_object_os "$t")" "$t")"
+    ev="$(sizes "$(field planner_everything_object "$t")" "$t")"
     fw="-"
     if [ -f "$(bdir "$t")/port/firmware/mpso-firmware" ]; then
       fw="$(sizes "$(bdir "$t")/port/firmware/mpso-firmware" "$t")"
@@ -131,7 +133,7 @@ done
       pb="$(bench_size planner_bytes "$t")"; sb="$(bench_size scratch_bytes "$t")"; gb="$(bench_size grid_bytes "$t")"
       ram="$((pb + sb)) / $((3 * $(bench_size grid_bits_bytes "$t") + 4096))"
     fi
-    echo "| $t | $o3 | $os | $a3 | $as | $fw | $pb | $sb | $gb | $ram |"
+    echo "| $t | $o3 | $os | $a3 | $as | $ev | $fw | $pb | $sb | $gb | $ram |"
   done
   if [ -f "$tmp/cortex-m4f.txt" ]; then
     echo
@@ -142,7 +144,8 @@ done
     awk -v o3="$(text_size "$(field planner_object cortex-m4f)" cortex-m4f)" \
         -v os="$(text_size "$(field planner_object_os cortex-m4f)" cortex-m4f)" \
         -v a3="$(text_size "$(field planner_alone_object cortex-m4f)" cortex-m4f)" \
-        -v as="$(text_size "$(field planner_alone_object_os cortex-m4f)" cortex-m4f)" '
+        -v as="$(text_size "$(field planner_alone_object_os cortex-m4f)" cortex-m4f)" \
+        -v ev="$(text_size "$(field planner_everything_object cortex-m4f)" cortex-m4f)" '
       /^bench-sizes/ { for (i = 2; i <= NF; ++i) { split($i, kv, "="); s[kv[1]] = kv[2] } }
       /^bench env=paper-env2 preset=tuned / {
         for (i = 2; i <= NF; ++i) { split($i, kv, "="); v[kv[1]] = kv[2] }
@@ -161,6 +164,8 @@ done
         printf "| <= 2 KiB stack | %d B (alone: %d B) | %s |\n", st[1], st[0], verdict(st[1] <= 2048 && st[0] <= 2048)
         printf "| <= 16 KiB flash for the planner | %d B .text at -O3, %d B at -Os (alone: %d B, %d B) | %s |\n",
                o3, os, a3, as, verdict(os <= 16384) (o3 <= 16384 ? "" : " (at -Os only)")
+        printf "| <= 32 KiB flash for the planner at -O3 | %d B .text (everything: the lattice and replan() linked too, %d B) | %s |\n",
+               o3, ev, verdict(o3 <= 32768)
       }' "$tmp/cortex-m4f.txt"
   fi
   if [ -f "$tmp/cortex-m4f.txt" ]; then

@@ -6,7 +6,12 @@ configuration, Planner<25^3, 10, 8>) with -fcallgraph-info=su, reads the call
 graph gcc writes (.ci, VCG format: one node per function with its frame size,
 one edge per call), and sums the frames along the deepest chain from
 mpso_stack_root. Fails when the graph has a cycle (recursion: the core has
-none), an indirect call, a frame gcc cannot bound, or a total over --bound.
+none), an indirect call with no known target, a frame gcc cannot bound, or a
+total over --bound. The core's only indirect calls are step()'s phase hooks
+(planner.hpp: the lattice's and the replan's phases behind function
+pointers, so that a plan without them does not link their code), every one
+named *_hook: an indirect call counts as the deepest hook, and one made
+inside a hook fails (none is: no hook calls step()).
 Calls to functions not defined in the unit (libc, libm) count as 0 bytes and
 are listed.
 
@@ -69,28 +74,43 @@ def main():
     problems = []
     best = {}
     onpath = set()
+    hooks = sorted(t for t in name if "_hook" in t and "indirect" not in t)
 
-    def depth(t):  # max stack from entering t, and the chain
-        if t in best:
-            return best[t]
+    def depth(t, in_hook=False):  # max stack from entering t, and the chain
+        key = (t, in_hook)
+        if key in best:
+            return best[key]
+        if "indirect" in t:
+            if not hooks:
+                problems.append(f"indirect call from the graph at {t}, and no *_hook function")
+            if in_hook:
+                problems.append(f"an indirect call inside a phase hook ({t})")
+            worst, chain = 0, []
+            for h in hooks:
+                d, ch = depth(h, True)
+                if d > worst:
+                    worst, chain = d, ch
+            best[key] = (worst, chain)
+            return best[key]
         if t in onpath:
             problems.append(f"recursion through {name.get(t, t)}")
             return 0, [t]
         onpath.add(t)
-        if "indirect" in t:
-            problems.append(f"indirect call from the graph at {t}")
         if kind.get(t) == "dynamic":
             problems.append(f"unbounded dynamic frame: {name.get(t, t)}")
         worst, chain = 0, []
         for c in calls.get(t, []):
-            d, ch = depth(c)
+            d, ch = depth(c, in_hook)
             if d > worst:
                 worst, chain = d, ch
         onpath.discard(t)
-        best[t] = (frame.get(t, 0) + worst, [t] + chain)
-        return best[t]
+        best[key] = (frame.get(t, 0) + worst, [t] + chain)
+        return best[key]
 
     total, chain = depth(roots[0])
+    if hooks:
+        print(f"stack: indirect calls taken as the deepest of {len(hooks)} phase hooks: "
+              + ", ".join(re.search(r"(\w+_hook)", name[h]).group(1) for h in hooks))
     print(f"stack: deepest chain from mpso_stack_root ({args.cxx} -O3 {' '.join(args.flag)}):")
     for t in chain:
         print(f"  {frame.get(t, 0):6d}  {kind.get(t, '?'):16s} {name.get(t, t)[:150]}")

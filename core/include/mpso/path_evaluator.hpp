@@ -42,7 +42,7 @@ class PathEvaluator {
   // walk stops early and the (partial) cost returned is certain to compare
   // worse than any cost with at most `cap` blocked cells; below the cap the
   // result is exact.
-  PathCost evaluate(const Waypoints& x, std::uint32_t cap = UINT32_MAX - kMaxBlockedPerSegment) const {
+  [[gnu::noinline]] PathCost evaluate(const Waypoints& x, std::uint32_t cap = UINT32_MAX - kMaxBlockedPerSegment) const {
     PathCost total{0U, 0.0F, 0.0F};
     Vec3 prev = start_;
     const Vec3 end = goal_;

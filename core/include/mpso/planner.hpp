@@ -92,18 +92,19 @@ class Planner {
   // of the two is the answer, so the lattice never makes a path worse. Only
   // that search can prove kNotFlyable, and then the swarm does not run. It
   // must stay valid until the search ends.
+  //
+  // The lattice search is linked only through the form with `fly` (and the
+  // replan only through replan_start()): a firmware that plans without them
+  // carries none of their code (bench/qemu: the planner's flash).
   Status start(const Grid& grid, const Cell& start_cell, const Cell& goal_cell, const Params& params,
-               std::uint32_t seed, Scratch* scratch = nullptr, FlyableStore* fly = nullptr) {
-    const Status s = setup(grid, start_cell, goal_cell, params, seed, scratch, fly);
-    if (s != Status::kOk) return s;
-    replan_ = Replan::kNone;
-    if (guide_.available() && params_.guide_first) {
-      guide_.begin(eval_.grid(), goal_cell_, start_cell_, both_guides_first() ? 1 : 0);
-      phase_ = Phase::kGuide;
-    } else {
-      begin_flyable();
-    }
-    return Status::kOk;
+               std::uint32_t seed, Scratch* scratch = nullptr) {
+    fly_step_ = nullptr;
+    return begin_search(grid, start_cell, goal_cell, params, seed, scratch, nullptr);
+  }
+  Status start(const Grid& grid, const Cell& start_cell, const Cell& goal_cell, const Params& params,
+               std::uint32_t seed, Scratch* scratch, FlyableStore* fly) {
+    fly_step_ = &Planner::fly_step_hook;
+    return begin_search(grid, start_cell, goal_cell, params, seed, scratch, fly);
   }
 
   // Plans again, to the last search's goal from the cell `from` (where the
@@ -158,6 +159,21 @@ class Planner {
   static constexpr float kSameCorridor = 3.0F;
 
  private:
+  // start() but the hooks: widen() keeps the last start's.
+  Status begin_search(const Grid& grid, const Cell& start_cell, const Cell& goal_cell, const Params& params,
+                      std::uint32_t seed, Scratch* scratch, FlyableStore* fly) {
+    const Status s = setup(grid, start_cell, goal_cell, params, seed, scratch, fly);
+    if (s != Status::kOk) return s;
+    replan_ = Replan::kNone;
+    if (guide_.available() && params_.guide_first) {
+      guide_.begin(eval_.grid(), goal_cell_, start_cell_, both_guides_first() ? 1 : 0);
+      phase_ = Phase::kGuide;
+    } else {
+      begin_flyable();
+    }
+    return Status::kOk;
+  }
+
   // Everything start() does but choosing the first phase.
   Status setup(const Grid& grid, const Cell& start_cell, const Cell& goal_cell, const Params& params,
                std::uint32_t seed, Scratch* scratch, FlyableStore* fly) {
@@ -255,22 +271,21 @@ class Planner {
           if (!guide_.grow(start_cell_)) finish_guide();
           break;
         case Phase::kFlyable:
-          if (!fly_.step()) finish_flyable();
+          fly_step_(*this);
           break;
         case Phase::kDetour:
-          detour_step();
-          break;
         case Phase::kRetrace:
-          if (!guide_.grow(start_cell_)) finish_retrace();
-          break;
         case Phase::kRetraceTail:
-          if (!guide_.grow(detour_after_)) finish_tail();
+        case Phase::kReplanEnd:
+          replan_step_(*this);
           break;
         case Phase::kIdle:
         case Phase::kDone:
           break;
       }
-      if (phase_ != Phase::kDone && params_.max_evaluations != 0U && evaluations_ >= params_.max_evaluations) {
+      // (A replan's pending end is no work: its choice of candidate comes first.)
+      if (phase_ != Phase::kDone && phase_ != Phase::kReplanEnd && params_.max_evaluations != 0U &&
+          evaluations_ >= params_.max_evaluations) {
         finish(StopReason::kEvaluationLimit);
       }
     }
@@ -279,7 +294,12 @@ class Planner {
 
   // start() and step() to the end in one call.
   Status plan(const Grid& grid, const Cell& start_cell, const Cell& goal_cell, const Params& params,
-              std::uint32_t seed, Scratch* scratch = nullptr, FlyableStore* fly = nullptr) {
+              std::uint32_t seed, Scratch* scratch = nullptr) {
+    const Status s = start(grid, start_cell, goal_cell, params, seed, scratch);
+    return s == Status::kOk ? step_to_end() : s;
+  }
+  Status plan(const Grid& grid, const Cell& start_cell, const Cell& goal_cell, const Params& params,
+              std::uint32_t seed, Scratch* scratch, FlyableStore* fly) {
     const Status s = start(grid, start_cell, goal_cell, params, seed, scratch, fly);
     return s == Status::kOk ? step_to_end() : s;
   }
@@ -330,7 +350,7 @@ class Planner {
 
  private:
   enum class Phase : std::uint8_t {
-    kIdle, kInit, kSwarm, kRefine, kGuide, kFlyable, kDetour, kRetrace, kRetraceTail, kDone
+    kIdle, kInit, kSwarm, kRefine, kGuide, kFlyable, kDetour, kRetrace, kRetraceTail, kReplanEnd, kDone
   };
   // What the limit-aware search gave: not run, a route (waiting in
   // fly_route_, then polished), a proof that the lattice holds no flyable
@@ -438,6 +458,20 @@ class Planner {
   int refine_stop() const;
   Vec3 ahead_point(int i) const;
   void widen();
+
+  // The lattice search's and the replan's phases, run by step() only
+  // through these (set by start() with a store, and by replan_start()), so
+  // that the compiler instantiates their code only for a caller that uses
+  // them. With fly_store_ set, fly_step_ is; in a replan's phases,
+  // replan_step_ is. No hook calls step(): the static stack bound
+  // (toolchains/analysis/stack_usage.py) relies on it.
+  using Hook = void (*)(Planner&);
+  static void fly_step_hook(Planner& p);
+  static void replan_step_hook(Planner& p);
+  void end_search(StopReason why);
+  Hook fly_step_ = nullptr;
+  Hook replan_step_ = nullptr;
+  bool fly_begun_ = false;  // the lattice search's begin() ran (its first unit)
 
   GuideSeeder<Grid, MaxWaypoints> guide_{};
   FlyableSearch<Grid> fly_{};

@@ -24,10 +24,37 @@ inline Status Planner<Grid, MaxParticles, MaxWaypoints>::replan_start(const Grid
   if (phase_ == Phase::kIdle || !have_gbest_) return refuse(Status::kNoEarlierSearch);
   const Status valid = validate(grid, from, goal_cell_, params_);
   if (valid != Status::kOk) return refuse(valid);
+  replan_step_ = &Planner::replan_step_hook;
   // A full plan only after the path's arrays are off the stack (the
   // static stack bound sums the deepest chain).
   if (!replan_ahead(grid, from, seed)) widen();
   return Status::kOk;
+}
+
+// One unit of a replan's own phases (step()). kReplanEnd: a candidate's
+// refinement ended (finish()); the next one is refined, or the replan
+// widens when none gave a flyable path, or the search ends.
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline void Planner<Grid, MaxParticles, MaxWaypoints>::replan_step_hook(Planner& p) {
+  switch (p.phase_) {
+    case Phase::kDetour:
+      p.detour_step();
+      break;
+    case Phase::kRetrace:
+      if (!p.guide_.grow(p.start_cell_)) p.finish_retrace();
+      break;
+    case Phase::kRetraceTail:
+      if (!p.guide_.grow(p.detour_after_)) p.finish_tail();
+      break;
+    default:  // kReplanEnd
+      if (!p.pick_replan_candidate()) break;
+      if (!p.best_cost().feasible()) {
+        p.widen();  // the detour did not give a flyable path
+        break;
+      }
+      p.end_search(p.stop_reason_);
+      break;
+  }
 }
 
 template <class Grid, int MaxParticles, int MaxWaypoints>
@@ -406,9 +433,9 @@ inline Vec3 Planner<Grid, MaxParticles, MaxWaypoints>::ahead_point(int i) const 
 template <class Grid, int MaxParticles, int MaxWaypoints>
 inline void Planner<Grid, MaxParticles, MaxWaypoints>::widen() {
   const std::uint32_t spent = evaluations_;
-  const Params last = params_;  // a copy: start() assigns params_
+  const Params last = params_;  // a copy: setup() assigns params_
   const Cell from = start_cell_;
-  if (start(eval_.grid(), from, goal_cell_, last, seed_, guide_.scratch(), fly_lent_) != Status::kOk)
+  if (begin_search(eval_.grid(), from, goal_cell_, last, seed_, guide_.scratch(), fly_lent_) != Status::kOk)
     return;  // cannot happen: the replan validated the same cells and params
   evaluations_ = spent;
   replan_ = Replan::kWidened;

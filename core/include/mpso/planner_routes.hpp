@@ -141,11 +141,16 @@ inline bool Planner<Grid, MaxParticles, MaxWaypoints>::exact_midpoint(const Vec3
 template <class Grid, int MaxParticles, int MaxWaypoints>
 inline void Planner<Grid, MaxParticles, MaxWaypoints>::finish(StopReason why) {
   stop_reason_ = why;
-  if (replan_refining_ && why != StopReason::kEvaluationLimit && !pick_replan_candidate()) return;
-  if (replan_refining_ && !best_cost().feasible() && why != StopReason::kEvaluationLimit) {
-    widen();  // the detour did not give a flyable path
+  if (replan_refining_ && why != StopReason::kEvaluationLimit && phase_ != Phase::kReplanEnd) {
+    phase_ = Phase::kReplanEnd;  // the next unit: the replan's candidates (replan_step_hook), then end_search()
     return;
   }
+  end_search(why);
+}
+
+// finish() but a replan's choice of candidate.
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline void Planner<Grid, MaxParticles, MaxWaypoints>::end_search(StopReason why) {
   if (replan_ == Replan::kKept && why != StopReason::kEvaluationLimit) stop_reason_ = StopReason::kPathStillFree;
   if (fly_outcome_ == FlyOutcome::kAdopted && !polishing_ && why != StopReason::kEvaluationLimit &&
       why != StopReason::kProvenNotFlyable) {
@@ -178,10 +183,21 @@ inline void Planner<Grid, MaxParticles, MaxWaypoints>::finish(StopReason why) {
 // Before the swarm, with flight limits and a store: the lattice search.
 template <class Grid, int MaxParticles, int MaxWaypoints>
 inline void Planner<Grid, MaxParticles, MaxWaypoints>::begin_flyable() {
-  if (fly_store_ == nullptr || fly_outcome_ != FlyOutcome::kNotRun) return;
-  fly_.begin(eval_.grid(), start_cell_, goal_cell_, eval_.limits(), *fly_store_);
+  if (fly_store_ == nullptr || fly_step_ == nullptr || fly_outcome_ != FlyOutcome::kNotRun) return;
+  fly_begun_ = false;
   fly_outcome_ = FlyOutcome::kUndecided;
   phase_ = Phase::kFlyable;
+}
+
+// One unit of the lattice search (step()): its begin(), then its steps.
+template <class Grid, int MaxParticles, int MaxWaypoints>
+inline void Planner<Grid, MaxParticles, MaxWaypoints>::fly_step_hook(Planner& p) {
+  if (!p.fly_begun_) {
+    p.fly_.begin(p.eval_.grid(), p.start_cell_, p.goal_cell_, p.eval_.limits(), *p.fly_store_);
+    p.fly_begun_ = true;
+  } else if (!p.fly_.step()) {
+    p.finish_flyable();
+  }
 }
 
 // The lattice search ended. Proven: the search ends kNotFlyable. A route
