@@ -240,7 +240,9 @@ class Planner {
   // (proven by the guide wave) or kRouteOverCapacity (no free path, and the
   // guide route needs more waypoints than MaxWaypoints). A unit is one fitness evaluation or one
   // refinement trial (both counted in progress().evaluations), or one layer of
-  // the guide wave or one step of its route trace (both counted as none); so evaluations grow by at most `budget`.
+  // the guide wave or one step of its route trace, one step of the lattice
+  // search (its begin() the first), or a replan's choice between its
+  // candidates (all counted as none); so evaluations grow by at most `budget`.
   // step(0) does nothing. Before a successful start(): kNotStarted. Once the
   // grid was written after start(): kGridChanged, and no more work (checked
   // on every call and in the status it returns: within one call nothing else
