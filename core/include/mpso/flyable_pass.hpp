@@ -6,11 +6,12 @@
 //
 // With wide costs (and moves of at most kDirectedLongest16) the pass is
 // directed: a cell's bucket is its cost plus a lower bound on the way from
-// the start to it (13/16 of the straight line, in 1/16 cells rounded
-// down), as A* from the goal to the start. That bound is consistent (a
-// move of length m changes it by at most 13 m + 1 sixteenths, never more
-// than the move's cost of at least 16 m - 1, as m >= 1), so no move leads
-// into a lower bucket and every cost is final once its bucket is done; but
+// the start to it (14/16 of the straight line, in 1/16 cells rounded
+// down), as A* from the goal to the start. That bound is consistent: a
+// move of length m >= 1 changes floor(14 d) by at most floor(14 m) + 1,
+// and the float rounding of either end by one more, never more than the
+// move's cost floor(16 m) (16 m >= 14 m + 2; 15/16 would leave no room
+// for the rounding), so no move leads into a lower bucket and every cost is final once its bucket is done; but
 // a move may stay in its bucket (it raises the sum by less than a cell), so
 // a cell taken early in its bucket is opened again when a later one makes
 // it cheaper. The pass settles the cells near the way from the start to
@@ -227,15 +228,22 @@ inline void FlyableSearch<Grid>::relax_wide(std::uint32_t ci) {
   const Cell c = cell_of(ci);
   const std::int64_t c_bit = plane_bit(c);
   const std::uint32_t here = to_goal[ci];
-  for (int j = 0; j < lattice_.size(); ++j) {
+  const Cell ext = extent_;
+  const int reach = lattice_.half();
+  const bool interior = c.x >= reach && c.y >= reach && c.z >= reach && c.x < ext.x - reach &&
+                        c.y < ext.y - reach && c.z < ext.z - reach;
+  const int moves = lattice_.size();
+  // No cost here saturates when the longest move cannot (almost always).
+  const bool saturates = here + longest16_ >= kSaturated;
+  for (int j = 0; j < moves; ++j) {
     const FlyablePrimitive& p = lattice_[j];
-    const Cell prior{c.x - p.d[0], c.y - p.d[1], c.z - p.d[2]};
-    if (!inside(prior)) continue;
+    if (!interior && !inside(Cell{c.x - p.d[0], c.y - p.d[1], c.z - p.d[2]})) continue;
     const std::uint32_t bi = static_cast<std::uint32_t>(static_cast<std::int64_t>(ci) - p.cell_step);
     const std::uint32_t sum = here + p.cost16;
-    const std::uint16_t cost = static_cast<std::uint16_t>(sum < kSaturated ? sum : kSaturated);
+    const std::uint16_t cost = static_cast<std::uint16_t>(saturates && sum >= kSaturated ? kSaturated : sum);
     const std::uint16_t old = to_goal[bi];
     if (!(cost < old)) continue;
+    const Cell prior{c.x - p.d[0], c.y - p.d[1], c.z - p.d[2]};
     if (!free_move(c_bit - p.bit_step, prior, c, j)) continue;
     // Directed, a cell taken from this bucket may still get cheaper from
     // one taken after it (a move can raise the bucket's sum by less than a
@@ -289,12 +297,12 @@ inline void FlyableSearch<Grid>::relax_compact(std::uint32_t ci) {
   }
 }
 
-// 13/16 of the straight line from the start to c, in 1/16 cells rounded
+// 14/16 of the straight line from the start to c, in 1/16 cells rounded
 // down (IEEE sqrt and products: the same bits on every target).
 template <class Grid>
 inline std::uint32_t FlyableSearch<Grid>::to_start16(const Cell& c) const {
   const std::int64_t dx = c.x - start_.x, dy = c.y - start_.y, dz = c.z - start_.z;
-  return static_cast<std::uint32_t>(13.0F * std::sqrt(static_cast<float>(dx * dx + dy * dy + dz * dz)));
+  return static_cast<std::uint32_t>(14.0F * std::sqrt(static_cast<float>(dx * dx + dy * dy + dz * dz)));
 }
 
 // What a wide cost adds for its bucket: the bound from the start when
