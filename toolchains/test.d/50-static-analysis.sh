@@ -8,6 +8,7 @@ bash toolchains/analysis/run_cppcheck.sh
 cmake --preset tidy >/dev/null
 python3 toolchains/analysis/run_clang_tidy.py build/tidy -j 2
 # Static worst-case stack of a full plan (gcc -fstack-usage call-graph sum):
-# fails on recursion, indirect calls, unbounded frames or growth past the bound
+# fails on recursion, indirect calls other than step()'s phase hooks, unbounded
+# frames or growth past the bound
 # documented in toolchains/analysis/README.md.
 python3 toolchains/analysis/stack_usage.py --bound 2048
