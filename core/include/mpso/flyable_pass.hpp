@@ -11,10 +11,10 @@
 // move of length m >= 1 changes floor(14 d) by at most floor(14 m) + 1,
 // and the float rounding of either end by one more, never more than the
 // move's cost floor(16 m) (16 m >= 14 m + 2; 15/16 would leave no room
-// for the rounding), so no move leads into a lower bucket and every cost is final once its bucket is done; but
-// a move may stay in its bucket (it raises the sum by less than a cell), so
-// a cell taken early in its bucket is opened again when a later one makes
-// it cheaper. The pass settles the cells near the way from the start to
+// for the rounding), so no move leads into a lower bucket and every cost
+// is final once its bucket is done; but a move may stay in its bucket (it
+// raises the sum by less than a cell), so a cell taken early in its bucket
+// is opened again when a later one makes it cheaper. The pass settles the cells near the way from the start to
 // the goal first, not the ball around the goal: it stops after a fraction
 // of the map.
 #pragma once
