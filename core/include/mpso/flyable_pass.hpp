@@ -14,9 +14,9 @@
 // for the rounding), so no move leads into a lower bucket and every cost
 // is final once its bucket is done; but a move may stay in its bucket (it
 // raises the sum by less than a cell), so a cell taken early in its bucket
-// is opened again when a later one makes it cheaper. The pass settles the cells near the way from the start to
-// the goal first, not the ball around the goal: it stops after a fraction
-// of the map.
+// is opened again when a later one makes it cheaper. The pass settles the
+// cells near the way from the start to the goal first, not the ball around
+// the goal: it stops after a fraction of the map.
 #pragma once
 
 #include <cmath>
@@ -228,21 +228,20 @@ inline void FlyableSearch<Grid>::relax_wide(std::uint32_t ci) {
   const Cell c = cell_of(ci);
   const std::int64_t c_bit = plane_bit(c);
   const std::uint32_t here = to_goal[ci];
-  const Cell ext = extent_;
-  const int reach = lattice_.half();
-  const bool interior = c.x >= reach && c.y >= reach && c.z >= reach && c.x < ext.x - reach &&
-                        c.y < ext.y - reach && c.z < ext.z - reach;
+  const bool all_inside = interior(c);
   const int moves = lattice_.size();
   // No cost here saturates when the longest move cannot (almost always).
   const bool saturates = here + longest16_ >= kSaturated;
   for (int j = 0; j < moves; ++j) {
     const FlyablePrimitive& p = lattice_[j];
-    if (!interior && !inside(Cell{c.x - p.d[0], c.y - p.d[1], c.z - p.d[2]})) continue;
+    if (!all_inside && !inside(Cell{c.x - p.d[0], c.y - p.d[1], c.z - p.d[2]})) continue;
     const std::uint32_t bi = static_cast<std::uint32_t>(static_cast<std::int64_t>(ci) - p.cell_step);
     const std::uint32_t sum = here + p.cost16;
     const std::uint16_t cost = static_cast<std::uint16_t>(saturates && sum >= kSaturated ? kSaturated : sum);
     const std::uint16_t old = to_goal[bi];
     if (!(cost < old)) continue;
+    // Formed only for the few moves that improve (formed before the cost
+    // test, the loop took 12 % more instructions).
     const Cell prior{c.x - p.d[0], c.y - p.d[1], c.z - p.d[2]};
     if (!free_move(c_bit - p.bit_step, prior, c, j)) continue;
     // Directed, a cell taken from this bucket may still get cheaper from
@@ -274,14 +273,12 @@ inline void FlyableSearch<Grid>::relax_compact(std::uint32_t ci) {
   const std::uint32_t* open_planes[16];  // bucket bucket_ + k's plane: every open cost's bucket is in there
   for (std::uint32_t k = 0; k < 16U; ++k) open_planes[k] = plane(bucket_ + k);
   const Cell ext = extent_;
-  const int reach = lattice_.half();
-  const bool interior = c.x >= reach && c.y >= reach && c.z >= reach && c.x < ext.x - reach &&
-                        c.y < ext.y - reach && c.z < ext.z - reach;
+  const bool all_inside = interior(c);
   const int moves = lattice_.size();
   for (int j = 0; j < moves; ++j) {
     const FlyablePrimitive& p = lattice_[j];
     const Cell prior{c.x - p.d[0], c.y - p.d[1], c.z - p.d[2]};
-    if (!interior && !(prior.x >= 0 && prior.y >= 0 && prior.z >= 0 && prior.x < ext.x && prior.y < ext.y &&
+    if (!all_inside && !(prior.x >= 0 && prior.y >= 0 && prior.z >= 0 && prior.x < ext.x && prior.y < ext.y &&
                        prior.z < ext.z))
       continue;
     const std::uint32_t bi = static_cast<std::uint32_t>(static_cast<std::int64_t>(ci) - p.cell_step);

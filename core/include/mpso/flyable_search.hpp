@@ -309,6 +309,11 @@ class FlyableSearch {
   bool inside(const Cell& c) const {
     return c.x >= 0 && c.y >= 0 && c.z >= 0 && c.x < extent_.x && c.y < extent_.y && c.z < extent_.z;
   }
+  // Every cell one move away from c is inside (the pass then skips inside()).
+  bool interior(const Cell& c) const {
+    const int r = lattice_.half();
+    return c.x >= r && c.y >= r && c.z >= r && c.x < extent_.x - r && c.y < extent_.y - r && c.z < extent_.z - r;
+  }
 
   static LatticePoint lattice_point(const Cell& c) {
     return LatticePoint{c.x * kLatticeScale, c.y * kLatticeScale, c.z * kLatticeScale};
